@@ -1,0 +1,4 @@
+"""The geometry core: numpy and scipy only, no FreeCAD import."""
+from .nurbs import NurbsCurve, plane_normal
+from .curvature import CurvatureField
+from .report import CurvatureReport, Discontinuity, Extremum, Piece, analyze_nurbs

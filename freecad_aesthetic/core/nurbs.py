@@ -1,0 +1,142 @@
+"""NURBS curves as arrays, and their exact per-span polynomial form.
+
+A curve is (degree, flat knot vector, poles, weights).  `span_polynomials` turns it into the
+homogeneous polynomials (w*x, w*y[, w*z], w) of every non-empty knot span, each in a local
+variable tau in [0, 1]: the form in which curvature, its derivative and their roots are exact.
+"""
+import math
+
+import numpy as np
+from scipy.interpolate import BSpline
+
+
+class NurbsCurve:
+    """A (possibly rational) B-spline curve in 2-D or 3-D.
+
+    knots is the flat knot vector, len(poles) + degree + 1 long; the curve is defined on
+    [knots[degree], knots[-degree - 1]].  Clamped, unclamped and repeated knots all work.
+    """
+
+    def __init__(self, degree, knots, poles, weights=None):
+        poles = np.asarray(poles, dtype=float)
+        knots = np.asarray(knots, dtype=float)
+        if int(degree) != degree or degree < 1:
+            raise ValueError(f"degree must be a whole number >= 1, got {degree!r}")
+        self.degree = int(degree)
+        if poles.ndim != 2 or poles.shape[1] not in (2, 3):
+            raise ValueError(f"poles must be an (n, 2) or (n, 3) array, got shape {poles.shape}")
+        if len(poles) < self.degree + 1:
+            raise ValueError(f"a degree {self.degree} curve needs at least {self.degree + 1} poles, "
+                             f"got {len(poles)}")
+        if knots.shape != (len(poles) + self.degree + 1,):
+            raise ValueError(f"expected {len(poles) + self.degree + 1} flat knots for {len(poles)} "
+                             f"poles of degree {self.degree}, got {knots.size}")
+        if not np.all(np.isfinite(poles)):
+            raise ValueError("poles contain NaN or infinite coordinates")
+        if not np.all(np.isfinite(knots)) or np.any(np.diff(knots) < 0):
+            raise ValueError("knots must be finite and non-decreasing")
+        if weights is None:
+            weights = np.ones(len(poles))
+        weights = np.asarray(weights, dtype=float)
+        if weights.shape != (len(poles),):
+            raise ValueError(f"expected {len(poles)} weights, got {weights.size}")
+        if not np.all(np.isfinite(weights)) or np.any(weights <= 0):
+            raise ValueError("weights must be finite and positive")
+        if knots[-self.degree - 1] <= knots[self.degree]:
+            raise ValueError("the knot vector leaves no parameter range: "
+                             f"knots[{self.degree}] == knots[{-self.degree - 1}]")
+        self.knots, self.poles, self.weights = knots, poles, weights
+        self.rational = bool(np.ptp(weights) > 1e-14 * weights.max())
+
+    @classmethod
+    def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,
+                                      periodic=False):
+        """Build from distinct knots and their multiplicities (OCC / FreeCAD's layout).
+
+        A periodic curve (n poles, first and last multiplicity equal, n = sum of all
+        multiplicities but the last) is unrolled into the equivalent open form by repeating
+        `degree` poles and extending the knot sequence by the period.
+        """
+        knots = np.asarray(knots, dtype=float)
+        mults = np.asarray(multiplicities, dtype=int)
+        if knots.shape != mults.shape:
+            raise ValueError("knots and multiplicities must have the same length")
+        if not periodic:
+            return cls(degree, np.repeat(knots, mults), poles, weights)
+        poles = np.asarray(poles, dtype=float)
+        weights = np.ones(len(poles)) if weights is None else np.asarray(weights, dtype=float)
+        period = knots[-1] - knots[0]
+        one_period = np.repeat(knots[:-1], mults[:-1])
+        if len(one_period) != len(poles):
+            raise ValueError(f"a periodic curve with these multiplicities needs {len(one_period)} "
+                             f"poles, got {len(poles)}")
+        p = int(degree)
+        n = len(one_period)
+        index = np.arange(-p, n + p + 1) + mults[0] - 1
+        flat = one_period[index % n] + period * np.floor_divide(index, n)
+        wrap = np.arange(n + p) % n
+        return cls(p, flat, poles[wrap], weights[wrap])
+
+    @property
+    def domain(self):
+        return self.knots[self.degree], self.knots[-self.degree - 1]
+
+    def homogeneous(self):
+        """Poles in homogeneous coordinates (w*P, w)."""
+        return np.column_stack([self.poles * self.weights[:, None], self.weights])
+
+    def breaks(self):
+        """The distinct knots bounding the non-empty spans of the domain."""
+        k = self.knots[self.degree:len(self.knots) - self.degree]
+        return np.unique(k)
+
+    def point(self, u):
+        h = BSpline(self.knots, self.homogeneous(), self.degree, extrapolate=False)(u)
+        return h[..., :-1] / h[..., -1:]
+
+
+def plane_normal(points, rtol=1e-9):
+    """Unit normal of the plane through `points`, or None when they span 3-D space.
+
+    Collinear points have no unique plane: any normal of their line is returned.  The normal
+    is oriented by a fixed rule (positive z, else positive y, else positive x) so that the
+    sign of curvature does not depend on how the curve was built.
+    """
+    centred = points - points.mean(axis=0)
+    _, sigma, vt = np.linalg.svd(centred, full_matrices=True)
+    if sigma[0] == 0:
+        raise ValueError("degenerate curve: all its poles coincide")
+    if len(sigma) > 2 and sigma[2] > rtol * sigma[0]:
+        return None
+    normal = vt[2]
+    for axis in (2, 1, 0):
+        if abs(normal[axis]) > 1e-12:
+            return normal * math.copysign(1.0, normal[axis])
+    return normal
+
+
+def plane_basis(normal):
+    """Orthonormal (e1, e2) with e1 x e2 = normal."""
+    helper = np.eye(3)[np.argmin(np.abs(normal))]
+    e1 = np.cross(helper, normal)
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(normal, e1)
+
+
+def span_polynomials(curve):
+    """Exact polynomial pieces of a NURBS curve.
+
+    Returns (breaks, coefficients): coefficients has shape (degree + 1, spans, dim + 1) in
+    `PPoly` order, span i mapping tau in [0, 1] to the homogeneous point at
+    u = breaks[i] + tau * (breaks[i + 1] - breaks[i]).  The Taylor coefficients come from the
+    right-hand derivatives at each span's start.
+    """
+    breaks = curve.breaks()
+    lengths = np.diff(breaks)
+    spline = BSpline(curve.knots, curve.homogeneous(), curve.degree)
+    k = curve.degree
+    coefficients = np.empty((k + 1, len(lengths), curve.poles.shape[1] + 1))
+    for m in range(k + 1):
+        scale = lengths ** m / math.factorial(m)
+        coefficients[k - m] = spline(breaks[:-1], nu=m) * scale[:, None]
+    return breaks, coefficients

@@ -1,0 +1,239 @@
+"""The analysis of one curve: exact features, monotone pieces with their LCG, and a summary."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import lcg
+from .curvature import CurvatureField
+from .nurbs import NurbsCurve
+
+PIECE_SAMPLES = 96        # LCG samples per piece (and at least this many per span in it / 4)
+EXTREMUM_MARGIN = 0.1     # fraction of a piece's arc length left out of its alpha range and LCG
+                          # fit next to a curvature extremum, where alpha runs off to infinity
+                          # like 1 / (s - s_extremum)^2
+
+
+@dataclass(frozen=True)
+class Extremum:
+    """A curvature extremum: a maximum or minimum of |kappa| inside the curve."""
+    u: float
+    kind: str          # 'max' | 'min'
+    curvature: float   # kappa there (signed for planar curves)
+    s: float           # arc length from the start
+    point: tuple       # (x, y, z)
+    at_knot: bool      # True where the extremum is a kink of kappa at a knot, not a root
+
+
+@dataclass(frozen=True)
+class Discontinuity:
+    """A knot where curvature (or the tangent) jumps: not an extremum."""
+    u: float
+    curvature_before: float
+    curvature_after: float
+    tangent_turn: float   # radians; 0 for a pure curvature jump
+    s: float
+    point: tuple
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A stretch of monotone |kappa| between consecutive features."""
+    u0: float
+    u1: float
+    s0: float
+    s1: float
+    trend: str           # 'increasing' | 'decreasing' | 'constant' (of |kappa| along u)
+    curvature0: float
+    curvature1: float
+    alpha_min: float     # pointwise LCG slope range (nan on constant pieces)
+    alpha_max: float
+    lcg_slope: float     # fitted LCG line: the alpha of the closest log-aesthetic curve
+    lcg_intercept: float
+    lcg_r2: float
+    lcg_max_residual: float
+    lac_deviation: float  # eq. (26) residual norm for alpha = lcg_slope, in [0, 1]
+
+
+TRENDS = {1: "increasing", -1: "decreasing", 0: "constant"}
+
+
+class CurvatureReport:
+    """Curvature analysis of a NURBS curve.
+
+    Parameters u are the caller's: by default the NURBS parameters; `to_curve` / `from_curve`
+    map the caller's parameters to the NURBS curve's and back when they differ (a circle
+    converted to NURBS, for instance).
+    """
+
+    def __init__(self, curve, normal=None, name="", to_curve=None, from_curve=None):
+        self.field = field = CurvatureField(curve, normal)
+        self.name = name
+        self._to_curve = to_curve or (lambda u: u)
+        self._from_curve = from_curve or (lambda u: u)
+        self.planar = field.planar
+        self.normal = None if field.normal is None else tuple(field.normal)
+        self.length = field.length
+        self.is_straight = bool(field.straight.all())
+        boundaries, kinds, trends = field.features()
+        self._boundaries = boundaries
+        self.extrema, self.inflections, self.discontinuities = [], [], []
+        jumps = field.knot_jumps()
+        for v, kind in zip(boundaries[1:-1], kinds):
+            u, s, point = self._locate(v)
+            if kind in ("max", "min"):
+                self.extrema.append(Extremum(u, kind, float(field.curvature(v)), s, point,
+                                             bool(v == np.floor(v))))
+            elif kind == "inflection":
+                self.inflections.append(u)
+            elif kind == "discontinuity":
+                k = int(v) - 1
+                self.discontinuities.append(Discontinuity(
+                    u, float(jumps[0][k]), float(jumps[1][k]), float(jumps[2][k]), s, point))
+        at_extremum = [False] + [k in ("max", "min", "transition") for k in kinds] + [False]
+        self.pieces = [self._piece(v0, v1, trend, (at_extremum[j], at_extremum[j + 1]))
+                       for j, (v0, v1, trend) in enumerate(zip(boundaries[:-1], boundaries[1:],
+                                                               trends))]
+        self.is_monotone = not self.extrema and not self.discontinuities
+
+    # -- helpers -----------------------------------------------------------------------------
+    def _locate(self, v):
+        u = float(self._from_curve(float(self.field.to_parameter(v))))
+        point = tuple(float(c) for c in self.field.curve.point(self.field.to_parameter(v)))
+        if len(point) == 2:
+            point += (0.0,)
+        return u, float(self.field.arc_length(v)), point
+
+    def _uniform_in_arc_length(self, v0, v1, count, trimmed):
+        s0, s1 = self.field.arc_length(np.array([v0, v1]))
+        margin = EXTREMUM_MARGIN * (s1 - s0)
+        s = np.linspace(s0 + margin * trimmed[0], s1 - margin * trimmed[1], count)
+        grid = np.linspace(v0, v1, 4 * count)
+        return np.interp(s, self.field.arc_length(grid), grid)
+
+    def _v(self, u):
+        return self.field.to_span_space(self._to_curve(np.asarray(u, dtype=float)))
+
+    def _piece(self, v0, v1, trend, trimmed):
+        """trimmed: (start, end) flags, True where that end is at an extremum."""
+        field = self.field
+        count = max(PIECE_SAMPLES, int(PIECE_SAMPLES / 4 * (np.ceil(v1) - np.floor(v0))))
+        v = self._uniform_in_arc_length(v0, v1, count, trimmed)
+        if trend == 0:
+            alpha = np.full(1, np.nan)
+            fit = (np.nan,) * 4
+            deviation = np.nan
+        else:
+            alpha = lcg.pointwise_alpha(field, v)
+            fit = lcg.fit_line(*lcg.lcg_points(field, v))
+            deviation = (lcg.lac_deviation(field, fit[0], v[0], v[-1])
+                         if np.isfinite(fit[0]) else np.nan)
+        finite = alpha[np.isfinite(alpha)]
+        ends = self._from_curve(field.to_parameter(np.array([v0, v1])))
+        kappa = field.curvature(np.array([v0 + 1e-12, v1 - 1e-12]))
+        return Piece(float(ends[0]), float(ends[1]), float(field.arc_length(v0)),
+                     float(field.arc_length(v1)), TRENDS[trend], float(kappa[0]),
+                     float(kappa[1]),
+                     float(finite.min()) if finite.size else np.nan,
+                     float(finite.max()) if finite.size else np.nan, *fit, deviation)
+
+    # -- the macro API ---------------------------------------------------------------------
+    @property
+    def domain(self):
+        lo, hi = self._from_curve(np.array(self.field.domain))
+        return float(lo), float(hi)
+
+    def curvature(self, u):
+        """Curvature at u: signed against `normal` for planar curves, else unsigned."""
+        return self.field.curvature(self._v(u))
+
+    def alpha(self, u):
+        """Pointwise LCG slope at u; nan where undefined (extrema, arcs, lines)."""
+        return lcg.pointwise_alpha(self.field, self._v(u))
+
+    def arc_length(self, u):
+        """Arc length from the start of the curve to u."""
+        return self.field.arc_length(self._v(u))
+
+    def lcg(self, u):
+        """LCG points (log rho, log(rho |ds/drho|)) at u."""
+        return lcg.lcg_points(self.field, self._v(u))
+
+    def lac_residual(self, u, alpha):
+        """Eq. (26)'s residual kappa_ss - (alpha+1) kappa_s^2 / kappa at u (0 on an LAC)."""
+        a, b = lcg.el_terms(self.field, self._v(u), alpha)
+        return a - b
+
+    def lac_deviation(self, alpha):
+        """Relative residual norm of eq. (26) over the whole curve, in [0, 1]."""
+        return lcg.lac_deviation(self.field, alpha)
+
+    def lac_energy(self, alpha):
+        """J_LAC of paper 001, eq. (16)/(18), over the whole curve."""
+        return lcg.lac_energy(self.field, alpha)
+
+    def sample(self, per_span=32):
+        """Dense samples for plots: dict of arrays u, s, curvature, alpha, lcg_x, lcg_y, piece.
+        Each piece is sampled on its own, so no sample straddles a feature."""
+        parts = []
+        for index, (v0, v1) in enumerate(zip(self._boundaries[:-1], self._boundaries[1:])):
+            count = max(8, int(per_span * (v1 - v0)) + 2)
+            parts.append((np.linspace(v0, v1, count), index))
+        v = np.concatenate([p[0] for p in parts])
+        piece = np.concatenate([np.full(len(p[0]), p[1]) for p in parts])
+        x, y = lcg.lcg_points(self.field, v)
+        return {"u": self._from_curve(self.field.to_parameter(v)),
+                "s": self.field.arc_length(v), "curvature": self.field.curvature(v),
+                "alpha": lcg.pointwise_alpha(self.field, v), "lcg_x": x, "lcg_y": y,
+                "piece": piece}
+
+    def summary(self):
+        lines = [f"Curvature analysis{': ' + self.name if self.name else ''}"]
+        curve = self.field.curve
+        lo, hi = self.domain
+        lines.append(f"  degree {curve.degree}{' rational' if curve.rational else ''}, "
+                     f"{self.field.spans} span(s), parameter [{lo:.6g}, {hi:.6g}], "
+                     f"length {self.length:.6g}")
+        if self.planar:
+            lines.append("  planar, normal ({:.4g}, {:.4g}, {:.4g}); curvature signed".format(
+                *self.normal))
+        else:
+            lines.append("  not planar: curvature unsigned (|r' x r''| / |r'|^3)")
+        if self.is_straight:
+            lines.append("  straight: the curvature is zero everywhere")
+            return "\n".join(lines)
+        sample = self.sample(8)["curvature"]
+        lines.append(f"  curvature from {np.nanmin(sample):.6g} to {np.nanmax(sample):.6g}")
+        verdict = "monotone" if self.is_monotone else "NOT monotone"
+        lines.append(f"  curvature is {verdict}: {len(self.extrema)} extremum(a), "
+                     f"{len(self.inflections)} inflection(s), "
+                     f"{len(self.discontinuities)} discontinuity(ies)")
+        for e in self.extrema:
+            lines.append(f"    {e.kind} of |kappa| at u = {e.u:.10g} (s = {e.s:.6g}): "
+                         f"kappa = {e.curvature:.6g}{'  [kink at a knot]' if e.at_knot else ''}")
+        for u in self.inflections:
+            lines.append(f"    inflection at u = {u:.10g}")
+        for d in self.discontinuities:
+            what = f", tangent turns {np.degrees(d.tangent_turn):.3g} deg" if d.tangent_turn else ""
+            lines.append(f"    jump at u = {d.u:.10g}: kappa {d.curvature_before:.6g} -> "
+                         f"{d.curvature_after:.6g}{what}")
+        lines.append("  pieces (|kappa| trend, pointwise alpha range, fitted LCG slope, R^2, "
+                     "LAC deviation):")
+        for p in self.pieces:
+            if p.trend == "constant":
+                lines.append(f"    u [{p.u0:.6g}, {p.u1:.6g}]  constant curvature "
+                             f"{p.curvature0:.6g}")
+                continue
+            lines.append(f"    u [{p.u0:.6g}, {p.u1:.6g}]  {p.trend:10s}  alpha "
+                         f"[{p.alpha_min:.4g}, {p.alpha_max:.4g}]  LCG slope "
+                         f"{p.lcg_slope:.4g}  R^2 {p.lcg_r2:.5f}  deviation "
+                         f"{p.lac_deviation:.3g}")
+        return "\n".join(lines)
+
+    def __repr__(self):
+        return (f"<CurvatureReport {self.name or 'curve'}: {len(self.extrema)} extrema, "
+                f"{len(self.inflections)} inflections, {len(self.pieces)} pieces>")
+
+
+def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):
+    """Analyse a NURBS curve given as arrays (flat knots); see `CurvatureReport`."""
+    return CurvatureReport(NurbsCurve(degree, knots, poles, weights), normal, name)

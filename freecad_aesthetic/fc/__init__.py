@@ -1,0 +1,1 @@
+"""The adapter between FreeCAD's Part geometry and the pure geometry core."""
