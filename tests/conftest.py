@@ -1,12 +1,12 @@
 """Puts the repository and, where installed, FreeCAD's Python modules on sys.path."""
-import glob
 import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
-for lib in (os.environ.get("FREECAD_LIB"), *sorted(glob.glob("/usr/lib/freecad*/lib")),
-            "/usr/lib/freecad-python3/lib"):
-    if lib and os.path.isdir(lib) and lib not in sys.path:
-        sys.path.append(lib)
-        break
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+from freecad_paths import freecad_lib  # noqa: E402
+
+if freecad_lib() and freecad_lib() not in sys.path:
+    sys.path.append(freecad_lib())

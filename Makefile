@@ -1,0 +1,42 @@
+# freecad-aesthetic: set-up, demo and tests on Debian (FreeCAD from Debian's packages).
+PYTHON   ?= /usr/bin/python3
+PACKAGES := freecad-python3 python3-numpy python3-scipy python3-matplotlib python3-pytest \
+            python3-hypothesis xvfb xauth
+SUDO     := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+OUT      ?= $(CURDIR)/demo-output
+# FreeCAD's user Mod folder, as FreeCAD itself reports it (FreeCAD.getUserAppDataDir() + "Mod").
+MOD_DIR   = $(shell $(PYTHON) tests/freecad_paths.py mod-dir)
+LINK      = $(MOD_DIR)/freecad-aesthetic
+
+.PHONY: deps install uninstall demo test test-core test-freecad test-gui bench
+
+deps:
+	@if command -v freecadcmd >/dev/null && command -v xvfb-run >/dev/null && command -v xauth >/dev/null \
+	    && $(PYTHON) -c "import numpy, scipy, matplotlib, pytest, hypothesis" 2>/dev/null; then \
+	  echo "dependencies: present"; \
+	else \
+	  echo "dependencies: installing $(PACKAGES)"; \
+	  $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q $(PACKAGES); \
+	fi
+
+install: deps
+	@mkdir -p "$(MOD_DIR)"
+	@ln -sfn "$(CURDIR)" "$(LINK)"
+	@echo "installed: $(LINK) -> $(CURDIR)"
+
+uninstall:
+	@if [ -L "$(LINK)" ]; then rm "$(LINK)" && echo "removed $(LINK)"; else echo "not installed"; fi
+
+demo: install
+	@mkdir -p "$(OUT)"
+	AESTHETIC_DEMO_OUT="$(OUT)" freecadcmd "$(CURDIR)/demo/run_demo.py"
+
+test: install
+	$(PYTHON) -m pytest -q -p no:cacheprovider tests
+
+test-core:
+	$(PYTHON) -m pytest -q -p no:cacheprovider tests/core
+
+bench: install
+	$(PYTHON) bench/bench_analyze.py
