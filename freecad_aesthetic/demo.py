@@ -21,7 +21,7 @@ def sample_curves():
     v = FreeCAD.Vector
     a = math.sqrt(6) / 3        # the stretch with the largest G1 Hermite region (paper 000)
     tc = Part.BezierCurve()
-    tc.setPoles([v(x, y, 0) for x, y in tcubic.bezier_poles(0.3, 2.5, a=a)])
+    tc.setPoles([v(x, y, 0) for x, y in tcubic.bezier_poles(1.0, 3.0, a=a)])
     wavy = Part.BSplineCurve()
     wavy.interpolate([v(4.0 * i, 20 + 3.0 * math.sin(0.8 * i), 0) for i in range(11)])
     arc = Part.ArcOfCircle(Part.Circle(v(25, -5, 0), v(0, 0, 1), 10), 0.3, 2.2).toNurbs()

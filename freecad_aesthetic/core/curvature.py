@@ -13,25 +13,67 @@ log|kappa| = 3 log W + beta log|F| - 1.5 log D, and the sign of d|kappa|/dtau is
 
 E is a polynomial (degree 4n - 7 for a planar polynomial span of degree n), so curvature extrema
 are its real roots and inflections are the roots of N with a sign change: exact, not sampled.
+N, D and E are built in the Bernstein basis (`bernstein`), which keeps their digits, together
+with a coefficient-wise bound of their rounding, which tells an arc (E = 0) or a line (N = 0)
+from a curve whose curvature merely varies little.  Values at points (curvature, its log
+derivatives, speed) come from the derivatives of r itself, not from the expanded products,
+which cancel where the curve slows down or straightens.
 Points are addressed in "span space" v = i + tau; `to_span_space` maps edge parameters to it.
+Arc length is Gauss-Legendre on each span, or on halves of a span until the rule is resolved
+(a strongly rational span); `at_arc_length` inverts it in bulk for placing samples.
 """
-import numpy as np
-from scipy.interpolate import PPoly
+import math
 
-from . import polynomial as poly
+import numpy as np
+
+from . import bernstein as bz
 from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
 
-ZERO_CURVATURE_RTOL = 1e-10   # F this small against its own terms: a straight span
-CONSTANT_CURVATURE_RTOL = 1e-10   # E this small against its own terms: an arc (or line) span
-ROOT_CLUSTER_TOL = 1e-8       # roots closer than this in tau are one (multiple) root
-KNOT_SNAP_TOL = 1e-9          # roots this close to a span end belong to the knot
+ROUNDING_RTOL = 1e-12         # a polynomial within this of its rounding bound, coefficient by
+                              # coefficient, is zero: N for a straight span, E for an arc
+CONSTANT_RTOL = 1e-9          # |kappa| this even over a span whose E vanishes: an arc
+CHECKPOINTS = 9
+KNOT_SNAP_TOL = 1e-9          # roots this close to a span end (in tau) belong to the knot
+MULTIPLE_ROOT_SNAP = 1e-5     # ... and this close, where the polynomial vanishes at the knot
+POLISH_MAX_STEP = 1e-6        # a Newton step on d log|kappa| longer than this (in tau) is not
+                              # a refinement but a jump: the root stays where it was
+NOISE_PAIR_RTOL = 1e-9        # a max and a min next to each other whose curvatures agree this
+                              # well are one double root split by rounding: neither is real
 JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local |kappa|
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
+STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
+                              # direction of the first derivative that does not vanish
 GAUSS_POINTS = 24
+ARC_RTOL = 1e-13              # a sub-interval whose arc length by the half-size rule agrees
+                              # this well is resolved by GAUSS_POINTS-point Gauss-Legendre
+ARC_MAX_HALVINGS = 30         # a cusp (speed -> 0) stops the subdivision here
+TABLE_POINTS = 16             # segments per quadrature interval in at_arc_length's table
 
-_gauss_x, _gauss_w = np.polynomial.legendre.leggauss(GAUSS_POINTS)
-_gauss_x = (_gauss_x + 1) / 2
-_gauss_w = _gauss_w / 2
+def _gauss_rule(points):
+    x, w = np.polynomial.legendre.leggauss(points)
+    return (x + 1) / 2, w / 2
+
+
+_gauss_x, _gauss_w = _gauss_rule(GAUSS_POINTS)
+_check_x, _check_w = _gauss_rule(GAUSS_POINTS // 2)
+
+
+def _integrated_interpolation_weights(t):
+    """W with W @ (values at the Gauss nodes) = integral over [0, t] of their interpolating
+    polynomial, for each t in [0, 1].  Through Legendre series: Gauss quadrature gives the
+    interpolant's Legendre coefficients exactly, and each P_j integrates in closed form."""
+    legendre = np.polynomial.legendre
+    nodes, weights = 2 * _gauss_x - 1, 2 * _gauss_w
+    j = np.arange(GAUSS_POINTS)
+    series = (2 * j[:, None] + 1) / 2 * legendre.legvander(nodes, GAUSS_POINTS - 1).T * weights
+    integral = legendre.legint(series, lbnd=-1, axis=0)     # one column per node
+    return legendre.legval(2 * t - 1, integral).T / 2      # dx = 2 dt
+
+
+_table_t = np.arange(TABLE_POINTS) / TABLE_POINTS
+_table_weights = _integrated_interpolation_weights(_table_t)
+
+
 
 
 class CurvatureField:
@@ -50,8 +92,7 @@ class CurvatureField:
         self.span_lengths = np.diff(self.breaks)
         self.spans = len(self.span_lengths)
         poles = curve.poles
-        extent = np.ptp(poles, axis=0)
-        self.size = float(np.linalg.norm(extent))
+        self.size = float(np.linalg.norm(np.ptp(poles, axis=0)))
         if self.size == 0:
             raise ValueError("degenerate curve: all its poles coincide")
         if poles.shape[1] == 2:
@@ -65,42 +106,129 @@ class CurvatureField:
                 e1, e2 = plane_basis(self.normal)
                 local = np.column_stack([poles @ e1, poles @ e2])
         self.planar = self.normal is not None
+        self.beta = 1.0 if self.planar else 0.5
+        self.rational = curve.rational
         # Centre and scale to unit size: keeps the rational terms free of cancellation.
         local = (local - local.mean(axis=0)) / self.size
-        _, h = span_polynomials(NurbsCurve(curve.degree, curve.knots, local, curve.weights))
-        self._build(h)
+        _, self._taylor = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
+                                                      curve.weights))
+        self._feature_polynomials(bz.from_power(self._taylor))
+        self.quadrature_cuts, self._cut_arc = self._arc_table()
+        self.length = float(self._cut_arc[-1])
+        self._inverse_arc = None   # the table at_arc_length builds on first use
 
-    def _build(self, h):
-        x, w = h[..., :-1], h[..., -1]
-        x1, x2 = poly.derivative(x), poly.derivative(poly.derivative(x))
-        w1, w2 = poly.derivative(w), poly.derivative(poly.derivative(w))
-        cross = poly.cross2 if self.planar else poly.cross3
-        wv, w1v, w2v = (a if self.planar else a[..., None] for a in (w, w1, w2))
-        n = poly.add(poly.multiply(wv, cross(x1, x2)), poly.multiply(w2v, cross(x, x1)),
-                     -poly.multiply(w1v, cross(x, x2)))
-        b = poly.bound
-        n_scale = (b(w) * b(x1) * b(x2) + b(w2) * b(x) * b(x1) + b(w1) * b(x) * b(x2))
-        if self.planar:
-            f, self.beta, f_scale = n, 1.0, n_scale
+    def _feature_polynomials(self, homogeneous):
+        """N (inflections, straight spans) and E (extrema, arcs) in the Bernstein basis, each
+        with a coefficient-wise bound of its rounding error (up to a factor of a few eps)."""
+        x = _bounded(homogeneous[..., :-1])
+        x1 = _derivative(x)
+        x2 = _derivative(x1)
+        cross = _cross2 if self.planar else _cross3
+        if self.rational:
+            w = _bounded(homogeneous[..., -1])
+            w1 = _derivative(w)
+            w2 = _derivative(w1)
+            vec = (lambda p: p) if self.planar else (lambda p: (p[0][..., None], p[1][..., None]))
+            n = _add(_mul(vec(w), cross(x1, x2)), _mul(vec(w2), cross(x, x1)),
+                     _neg(_mul(vec(w1), cross(x, x2))))
+            a = _add(_mul(x1, (w[0][..., None], w[1][..., None])),
+                     _neg(_mul(x, (w1[0][..., None], w1[1][..., None]))))
         else:
-            f, self.beta, f_scale = poly.dot(n, n), 0.5, n_scale ** 2
-        a = poly.add(poly.multiply(x1, w[..., None]), -poly.multiply(x, w1[..., None]))
-        d = poly.dot(a, a)
-        f1, d1 = poly.derivative(f), poly.derivative(d)
-        e = poly.add(6 * poly.multiply(poly.multiply(w1, f), d),
-                     2 * self.beta * poly.multiply(poly.multiply(w, f1), d),
-                     -3 * poly.multiply(poly.multiply(w, f), d1))
-        e_scale = (6 * b(w1) * b(f) * b(d) + 2 * self.beta * b(w) * b(f1) * b(d)
-                   + 3 * b(w) * b(f) * b(d1))
-        self.straight = poly.negligible(f, f_scale, ZERO_CURVATURE_RTOL ** (1 / self.beta))
-        self.constant = self.straight | poly.negligible(e, e_scale, CONSTANT_CURVATURE_RTOL)
-        x_axis = np.arange(self.spans + 1, dtype=float)
-        self._f, self._d, self._w, self._e = (PPoly(c, x_axis, extrapolate=False)
-                                              for c in (f, d, w, e))
-        self._tangent = PPoly(a, x_axis, extrapolate=False)
-        self._span_arc = self._speed(np.arange(self.spans)[:, None] + _gauss_x) @ _gauss_w
-        self.span_start_arc = np.concatenate([[0.0], np.cumsum(self._span_arc)])
-        self.length = float(self.span_start_arc[-1])
+            n, a = cross(x1, x2), x1
+        f = n if self.planar else _dot(n, n)
+        d = _dot(a, a)
+        f1, d1 = _derivative(f), _derivative(d)
+        e = _add(_scale(2 * self.beta, _mul(f1, d)), _scale(-3, _mul(f, d1)))
+        if self.rational:
+            e = _add(_mul(w, e), _scale(6, _mul(_mul(w1, f), d)))
+        self.straight = _vanishes(n)
+        self.constant = self.straight | (_vanishes(e) & self._flat_at_checkpoints())
+        self._n, self._n_bound = n if self.planar else (None, None)
+        self._e, self._e_bound = e
+
+    def _flat_at_checkpoints(self):
+        """Spans whose |kappa| agrees to CONSTANT_RTOL at CHECKPOINTS points: E can vanish
+        against its rounding bound where the curve is nearly straight and yet turns sharply
+        (a hairpin), which the values, computed from r's derivatives, still show."""
+        tau = np.broadcast_to(np.linspace(0, 1, CHECKPOINTS), (self.spans, CHECKPOINTS))
+        spans = np.broadcast_to(np.arange(self.spans)[:, None], tau.shape)
+        kappa = np.abs(self._local_at(spans, tau, order=2)[0])
+        return np.ptp(kappa, axis=1) <= CONSTANT_RTOL * kappa.max(axis=1)
+
+    def _arc_table(self):
+        """(cuts, arc length at each cut): span space cut into sub-intervals on which the
+        GAUSS_POINTS rule integrates the speed to rounding, judged by the half-size rule
+        (its error is about the square root of the full rule's).  A polynomial span is one
+        sub-interval; a strongly rational one (speed with poles near the span) is halved
+        until the rules agree.  A disagreement that a halving does not cut to a third is
+        rounding noise (it only halves with the width), not truncation error, which falls
+        much faster: there the halving stops."""
+        lo, width = np.arange(self.spans, dtype=float), np.ones(self.spans)
+        previous = np.full(self.spans, np.inf)
+        done_lo, done_arc, done_speed = [], [], []
+        for halvings in range(ARC_MAX_HALVINGS + 1):
+            speed = self._node_speeds(lo, width, _gauss_x)
+            arc = speed @ _gauss_w * width
+            gap = np.abs(arc - self._node_speeds(lo, width, _check_x) @ _check_w * width)
+            resolved = ~(gap > ARC_RTOL * np.abs(arc) + 1e-16 * width) | (gap > previous / 3)
+            if halvings == ARC_MAX_HALVINGS:
+                resolved[:] = True
+            done_lo.append(lo[resolved])
+            done_arc.append(arc[resolved])
+            done_speed.append(speed[resolved])
+            split = ~resolved
+            half = width[split] / 2
+            lo = np.concatenate([lo[split], lo[split] + half])
+            width = np.concatenate([half, half])
+            previous = np.concatenate([gap[split]] * 2)
+            if not lo.size:
+                break
+        lo, arc = np.concatenate(done_lo), np.concatenate(done_arc)
+        order = np.argsort(lo)
+        self._node_speed = np.concatenate(done_speed)[order]
+        cuts = np.append(lo[order], float(self.spans))
+        return cuts, np.concatenate([[0.0], np.cumsum(arc[order])])
+
+    def _node_speeds(self, lo, width, nodes):
+        """Speeds at the nodes (in [0, 1]) of the intervals [lo, lo + width], each in a span."""
+        i = np.floor(lo).astype(int)
+        tau = (lo - i)[:, None] + width[:, None] * nodes
+        return self._speed_at(i[:, None], tau)
+
+    def at_arc_length(self, s):
+        """Span-space positions at arc lengths s (vectorised, for placing samples in bulk).
+
+        Cubic Hermite interpolation of v(s) with dv/ds = 1 / speed, on TABLE_POINTS
+        segments of every quadrature interval, whose arc lengths come from the speeds at the
+        interval's Gauss nodes (the integral of their interpolating polynomial is as exact as
+        the Gauss rule): positions good to about 1e-7 of a span."""
+        if self._inverse_arc is None:
+            self._inverse_arc = self._inverse_arc_table()
+        s_start, s_step, v_start, v_step, slope0, slope1 = self._inverse_arc
+        s = np.asarray(s, dtype=float)
+        k = np.clip(np.searchsorted(s_start, s, side="right") - 1, 0, len(s_start) - 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.clip(np.where(s_step[k] > 0, (s - s_start[k]) / s_step[k], 0.0), 0.0, 1.0)
+            t2, t3 = t * t, t * t * t
+            cubic = ((t3 - 2 * t2 + t) * slope0[k] + (t3 - t2) * slope1[k]
+                     + (3 * t2 - 2 * t3) * v_step[k])
+        return v_start[k] + np.where(np.isfinite(cubic), cubic, t * v_step[k])
+
+    def _inverse_arc_table(self):
+        """Per table segment: s at its start, s step, v at its start, v step, and dv/dt at
+        both ends (t the segment's local parameter), all from the segment's own span."""
+        widths = np.diff(self.quadrature_cuts)
+        t = np.append(_table_t, 1.0)
+        arc = self._cut_arc[:-1, None] + widths[:, None] * (self._node_speed @ _table_weights.T)
+        arc = np.column_stack([arc, self._cut_arc[1:]])
+        i = np.floor(self.quadrature_cuts[:-1]).astype(int)
+        tau = (self.quadrature_cuts[:-1] - i)[:, None] + widths[:, None] * t
+        v = i[:, None] + tau
+        speed = self._speed_at(i[:, None], tau)
+        s_step, v_step = np.diff(arc, axis=1), np.diff(v, axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope0, slope1 = s_step / speed[:, :-1], s_step / speed[:, 1:]
+        return tuple(a.ravel() for a in (arc[:, :-1], s_step, v[:, :-1], v_step, slope0, slope1))
 
     # -- parameter spaces ------------------------------------------------------------------
     @property
@@ -123,76 +251,147 @@ class CurvatureField:
         return self.breaks[i] + (v - i) * self.span_lengths[i]
 
     # -- pointwise quantities (in span space) ----------------------------------------------
-    def _terms(self, v):
-        f, d, w = self._f, self._d, self._w
-        return ([f(v), f(v, 1), f(v, 2)], [d(v), d(v, 1), d(v, 2)], [w(v), w(v, 1), w(v, 2)])
+    def _locate_spans(self, v):
+        v = np.asarray(v, dtype=float)
+        with np.errstate(invalid="ignore"):
+            i = np.clip(np.floor(v), 0, self.spans - 1)
+        i = np.where(np.isfinite(i), i, 0).astype(int)
+        return i, v - i
 
-    def _speed(self, v):
-        """|dr/dtau| in the curve's units."""
-        return np.sqrt(self._d(v)) / self._w(v) ** 2 * self.size
+    def _derivatives(self, i, tau, order):
+        """[r, r', ..., r^(order)] (d/dtau, normalised units) in spans i at local tau."""
+        h = _horner(self._taylor[:, i], tau[..., None], order)
+        if not self.rational:
+            return [p[..., :-1] for p in h]
+        w = [p[..., -1:] for p in h]
+        r = []
+        for k in range(order + 1):      # Leibniz: X^(k) = sum_j C(k, j) W^(j) r^(k - j)
+            rest = sum(math.comb(k, j) * w[j] * r[k - j] for j in range(1, k + 1))
+            r.append((h[k][..., :-1] - rest) / w[0])
+        return r
+
+    def _local_at(self, i, tau, order=4):
+        """(kappa, g, g', h, ds/dtau): g = d log|kappa| / dtau and h = d log(ds/dtau) / dtau,
+        from r' .. r'''' (order 2 gives kappa and speed only, with g, g', h None)."""
+        r = self._derivatives(i, tau, order)
+        q = _dot_values(r[1], r[1])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            if self.planar:
+                c = _cross_values(r[1], r[2])
+                magnitude = c
+            else:
+                c = np.cross(r[1], r[2])
+                magnitude = np.sqrt(_dot_values(c, c))
+            kappa = np.where(self.straight[i], 0.0, magnitude / (q * np.sqrt(q) * self.size))
+            speed = np.sqrt(q) * self.size
+            if order < 4:
+                return kappa, None, None, None, speed
+            q1 = 2 * _dot_values(r[1], r[2])
+            q2 = 2 * (_dot_values(r[2], r[2]) + _dot_values(r[1], r[3]))
+            if self.planar:
+                c1 = _cross_values(r[1], r[3])
+                c2 = _cross_values(r[2], r[3]) + _cross_values(r[1], r[4])
+                log_c1 = c1 / c
+                log_c2 = c2 / c - log_c1 ** 2
+            else:
+                c1 = np.cross(r[1], r[3])
+                c2 = np.cross(r[2], r[3]) + np.cross(r[1], r[4])
+                cc = _dot_values(c, c)
+                log_c1 = _dot_values(c, c1) / cc
+                log_c2 = (_dot_values(c1, c1) + _dot_values(c, c2)) / cc - 2 * log_c1 ** 2
+            g = log_c1 - 1.5 * q1 / q
+            g1 = log_c2 - 1.5 * (q2 / q - (q1 / q) ** 2)
+            h = q1 / (2 * q)
+        return kappa, g, g1, h, speed
+
+    def _speed_at(self, i, tau):
+        """Speed in spans i (broadcast against tau) at local positions tau."""
+        i, tau = np.broadcast_arrays(i, tau)
+        r1 = self._derivatives(i, tau, 1)[1]
+        return np.sqrt(_dot_values(r1, r1)) * self.size
 
     def curvature(self, v):
-        (f, _, _), (d, _, _), (w, _, _) = self._terms(v)
-        magnitude = np.abs(f) ** self.beta
-        return np.sign(f) * magnitude * w ** 3 / d ** 1.5 / self.size
+        return self._local_at(*self._locate_spans(v), order=2)[0]
 
     def log_derivatives(self, v):
         """(g, g', h): g = d log|kappa| / dtau, its derivative, and h = d log(ds/dtau) / dtau."""
-        (f, f1, f2), (d, d1, d2), (w, w1, w2) = self._terms(v)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            g = 3 * w1 / w + self.beta * f1 / f - 1.5 * d1 / d
-            g1 = (3 * (w2 / w - (w1 / w) ** 2) + self.beta * (f2 / f - (f1 / f) ** 2)
-                  - 1.5 * (d2 / d - (d1 / d) ** 2))
-            h = d1 / (2 * d) - 2 * w1 / w
-        return g, g1, h
+        return self._local_at(*self._locate_spans(v))[1:4]
+
+    def local(self, v):
+        """(kappa, g, g', h, ds/dtau) at v from one evaluation of the derivatives."""
+        return self._local_at(*self._locate_spans(v))
 
     def speed(self, v):
         """ds/dtau, the arc length per unit of span-space parameter."""
-        return self._speed(v)
+        return self._speed_at(*self._locate_spans(v))
 
     def arc_length(self, v):
         """Arc length from the start of the curve to span-space position v (vectorised)."""
         v = np.asarray(v, dtype=float)
-        i = np.clip(np.floor(v).astype(int), 0, self.spans - 1)
-        tau = v - i
-        nodes = i[..., None] + tau[..., None] * _gauss_x
-        return self.span_start_arc[i] + tau * (self._speed(nodes) @ _gauss_w)
+        j = np.clip(np.searchsorted(self.quadrature_cuts, v, side="right") - 1, 0,
+                    len(self.quadrature_cuts) - 2)
+        start = self.quadrature_cuts[j]
+        width = v - start
+        i = np.floor(start).astype(int)
+        tau = (start - i)[..., None] + width[..., None] * _gauss_x
+        return self._cut_arc[j] + width * (self._speed_at(i[..., None], tau) @ _gauss_w)
 
     def tangent(self, v):
         """Unit tangent in the local (plane or space) frame."""
-        a = self._tangent(v)
-        return a / np.linalg.norm(a, axis=-1, keepdims=True)
+        r1 = self._derivatives(*self._locate_spans(v), 1)[1]
+        return r1 / np.linalg.norm(r1, axis=-1, keepdims=True)
 
     # -- exact features ----------------------------------------------------------------------
-    def _roots(self, pp, keep):
-        """Real roots of a span-space PPoly on the spans where `keep`, inside the open spans."""
-        roots = pp.roots(discontinuity=False, extrapolate=False)
-        roots = roots[np.isfinite(roots)]
-        span = np.clip(np.floor(roots).astype(int), 0, self.spans - 1)
-        roots = roots[keep[span]]
-        roots = _polish(pp, roots)
-        tau = roots - np.floor(roots)
-        roots = roots[(tau > KNOT_SNAP_TOL) & (tau < 1 - KNOT_SNAP_TOL)]
-        return _drop_even_clusters(np.sort(roots))
+    def _roots(self, poly, bound, keep, step):
+        """Roots of a Bernstein polynomial inside the spans where `keep`, in span space,
+        refined by Newton steps `step(v)` that stay in their span and stay small.  A root
+        next to a knot where the polynomial vanishes is a multiple root there, found only to
+        about eps^(1/multiplicity): it belongs to the knot."""
+        span, tau = bz.roots(poly, np.nonzero(keep)[0])
+        v = span + tau
+        for _ in range(2):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                moved = v - step(v)
+            refine = (np.abs(moved - v) < POLISH_MAX_STEP) & (np.floor(moved) == span)
+            v = np.where(refine, moved, v)
+        tau = v - span
+        end = np.where(tau > 0.5, -1, 0)
+        vanishing = np.abs(poly[end, span]) <= ROUNDING_RTOL * bound[end, span]
+        snap = np.where(vanishing, MULTIPLE_ROOT_SNAP, KNOT_SNAP_TOL)
+        return np.sort(v[np.minimum(tau, 1 - tau) > snap])
 
-    def _end_values(self, pp, at_end):
-        c = pp.c
-        return c.sum(axis=0) if at_end else c[-1]
+    def _extremum_step(self, v):
+        g, g1, _ = self.log_derivatives(v)
+        return g / g1
 
-    def _kappa_at_span_ends(self, at_end):
-        f, d, w = (self._end_values(p, at_end) for p in (self._f, self._d, self._w))
-        return np.sign(f) * np.abs(f) ** self.beta * w ** 3 / d ** 1.5 / self.size
+    def _inflection_step(self, v):
+        i, tau = self._locate_spans(v)
+        r = self._derivatives(i, tau, 3)
+        return _cross_values(r[1], r[2]) / _cross_values(r[1], r[3])
 
     def knot_jumps(self):
         """For each interior knot: (kappa before, kappa after, tangent turn in radians)."""
-        before = self._kappa_at_span_ends(True)[:-1]
-        after = self._kappa_at_span_ends(False)[1:]
-        ta = self._end_values(self._tangent, True)[:-1]
-        tb = self._end_values(self._tangent, False)[1:]
+        left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
+        before = self._local_at(left, np.ones(len(left)), order=2)[0]
+        after = self._local_at(right, np.zeros(len(right)), order=2)[0]
+        ta, tb = self._end_tangent(left, 1.0), self._end_tangent(right, 0.0)
         cross = np.cross(ta, tb)
         sine = np.abs(cross) if cross.ndim == 1 else np.linalg.norm(cross, axis=-1)
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
+
+    def _end_tangent(self, spans, tau):
+        """Tangent direction at a span end, as the one-sided limit: where r' vanishes there
+        (coincident poles) it is the first non-vanishing derivative, with the sign of
+        r'(tau) ~ r^(k) (tau - end)^(k - 1) on that side."""
+        r = self._derivatives(spans, np.full(len(spans), tau), 3)[1:]
+        size = sum(np.linalg.norm(d, axis=-1) for d in r)
+        direction = r[0]
+        for k in (2, 3):
+            stalled = np.linalg.norm(direction, axis=-1) <= STALL_RTOL * size
+            sign = (-1) ** (k - 1) if tau == 1.0 else 1
+            direction = np.where(stalled[:, None], sign * r[k - 1], direction)
+        return direction
 
     def features(self):
         """Exact breakpoints of |kappa|'s behaviour, in span space.
@@ -203,36 +402,47 @@ class CurvatureField:
         |kappa| on the piece between boundaries j and j+1.
         """
         candidates = [np.arange(1, self.spans, dtype=float),
-                      self._roots(self._e, ~self.constant)]
+                      self._roots(self._e, self._e_bound, ~self.constant, self._extremum_step)]
         if self.planar:
-            candidates.append(self._roots(self._f, ~self.straight))
+            candidates.append(self._roots(self._n, self._n_bound, ~self.straight,
+                                          self._inflection_step))
         cuts = np.unique(np.concatenate([[0.0, float(self.spans)], *candidates]))
-        mids = (cuts[:-1] + cuts[1:]) / 2
-        span = np.minimum(np.floor(mids).astype(int), self.spans - 1)
-        side = np.sign(self._f(mids))
-        trend = np.where(self.constant[span], 0, np.sign(self._e(mids)) * side).astype(int)
-        side = np.where(self.straight[span], 0, side)
+        i, tau = self._locate_spans((cuts[:-1] + cuts[1:]) / 2)
+        kappa, g = self._local_at(i, tau)[:2]
+        side = np.where(self.straight[i], 0, np.sign(kappa))
+        trend = np.where(self.constant[i] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
         before, after, turn = self.knot_jumps()
         local = np.maximum(np.abs(before), np.abs(after))
         broken = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local + 1e-12
                                               / self.size)
-        boundaries, kinds, trends = [0.0], [], [int(trend[0])]
-        for j in range(1, len(cuts) - 1):
-            v = cuts[j]
-            at_knot = v == np.floor(v)
-            if at_knot and broken[int(v) - 1]:
-                kind = "discontinuity"
-            elif self.planar and side[j - 1] * side[j] < 0:
-                kind = "inflection"
-            elif trend[j] != trends[-1]:
-                kind = {(1, -1): "max", (-1, 1): "min"}.get((trends[-1], int(trend[j])),
-                                                            "transition")
+        inner = np.arange(1, len(cuts) - 1)
+        v = cuts[inner]
+        knot = np.where(v == np.floor(v), v.astype(int) - 1, -1)   # -1: not at a knot
+        jump = np.append(broken, False)[knot]
+        inflection = ~jump & self.planar & (side[inner - 1] * side[inner] < 0)
+        before, after = trend[inner - 1], trend[inner]
+        kept = jump | inflection | (before != after)
+        turn_kind = np.where((before == 1) & (after == -1), "max",
+                             np.where((before == -1) & (after == 1), "min", "transition"))
+        kinds = np.where(jump, "discontinuity", np.where(inflection, "inflection", turn_kind))
+        boundaries = np.concatenate([[0.0], v[kept], [float(self.spans)]])
+        return self._without_noise_pairs(boundaries, kinds[kept].tolist(),
+                                         [int(trend[0])] + after[kept].tolist())
+
+    def _without_noise_pairs(self, boundaries, kinds, trends):
+        """Drops each max-min pair side by side whose curvatures agree to NOISE_PAIR_RTOL:
+        a double root of E (a stationary, not extremal, point of kappa) that rounding split."""
+        boundaries = list(boundaries)
+        kappa = list(np.abs(self.curvature(np.array(boundaries[1:-1]))))
+        j = 0
+        while j < len(kinds) - 1:
+            pair = {kinds[j], kinds[j + 1]} == {"max", "min"}
+            if pair and abs(kappa[j] - kappa[j + 1]) <= NOISE_PAIR_RTOL * max(kappa[j],
+                                                                              kappa[j + 1]):
+                del boundaries[j + 1:j + 3], kinds[j:j + 2], kappa[j:j + 2], trends[j + 1:j + 3]
+                j = max(j - 1, 0)
             else:
-                continue
-            boundaries.append(v)
-            kinds.append(kind)
-            trends.append(int(trend[j]))
-        boundaries.append(float(self.spans))
+                j += 1
         return np.array(boundaries), kinds, trends
 
 
@@ -244,20 +454,74 @@ def _unit(vector):
     return vector / norm
 
 
-def _polish(pp, roots, steps=2):
-    """Newton steps on the polynomial itself: eigenvalue roots gain the last digits."""
-    for _ in range(steps):
-        slope = pp(roots, 1)
-        step = np.divide(pp(roots), slope, out=np.zeros_like(roots), where=slope != 0)
-        moved = roots - step
-        same_span = np.floor(moved) == np.floor(roots)
-        roots = np.where(same_span & np.isfinite(moved), moved, roots)
-    return roots
+def _horner(c, tau, derivatives):
+    """[p, p', ...] (derivatives in tau) of power coefficients c (PPoly order) at tau."""
+    values = [np.broadcast_to(c[0], np.broadcast_shapes(c[0].shape, tau.shape))]
+    values += [np.zeros(values[0].shape)] * derivatives
+    for k in range(1, len(c)):
+        for m in range(derivatives, 0, -1):
+            values[m] = values[m] * tau + m * values[m - 1]
+        values[0] = values[0] * tau + c[k]
+    return values
 
 
-def _drop_even_clusters(roots):
-    """Merge roots closer than ROOT_CLUSTER_TOL; an even cluster (no sign change) vanishes."""
-    if len(roots) == 0:
-        return roots
-    groups = np.split(roots, np.nonzero(np.diff(roots) > ROOT_CLUSTER_TOL)[0] + 1)
-    return np.array([g.mean() for g in groups if len(g) % 2 == 1])
+def _dot_values(a, b):
+    return np.sum(a * b, axis=-1)
+
+
+def _cross_values(a, b):
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+# Bernstein polynomials carried with a bound of their rounding: (coefficients, bound).
+def _bounded(p):
+    return p, np.abs(p)
+
+
+def _mul(a, b):
+    return bz.multiply(a[0], b[0]), bz.multiply(a[1], b[1])
+
+
+def _add(*terms):
+    return bz.add(*(t[0] for t in terms)), bz.add(*(t[1] for t in terms))
+
+
+def _neg(a):
+    return -a[0], a[1]
+
+
+def _scale(k, a):
+    return k * a[0], abs(k) * a[1]
+
+
+def _derivative(a):
+    n = a[0].shape[0] - 1
+    if n == 0:
+        return np.zeros_like(a[0]), np.zeros_like(a[1])
+    return bz.derivative(a[0]), n * (a[1][1:] + a[1][:-1])
+
+
+def _component(a, k):
+    return a[0][..., k], a[1][..., k]
+
+
+def _cross2(a, b):
+    return _add(_mul(_component(a, 0), _component(b, 1)),
+                _neg(_mul(_component(a, 1), _component(b, 0))))
+
+
+def _cross3(a, b):
+    parts = [_add(_mul(_component(a, i), _component(b, j)),
+                  _neg(_mul(_component(a, j), _component(b, i))))
+             for i, j in ((1, 2), (2, 0), (0, 1))]
+    return np.stack([p[0] for p in parts], axis=-1), np.stack([p[1] for p in parts], axis=-1)
+
+
+def _dot(a, b):
+    return _add(*(_mul(_component(a, k), _component(b, k)) for k in range(a[0].shape[-1])))
+
+
+def _vanishes(a):
+    """Spans on which the bounded polynomial is zero up to its rounding, coefficient-wise."""
+    small = np.abs(a[0]) <= ROUNDING_RTOL * a[1]
+    return small.reshape(small.shape[0], small.shape[1], -1).all(axis=(0, 2))

@@ -8,66 +8,116 @@ With g = d log|kappa| / dtau and h = d log(ds/dtau) / dtau in any regular parame
                     / (ds/dtau)^2
     J_LAC (001 (18)): integral of sqrt((ds/dtau)^2 + alpha^2 rho^(2 alpha) g^2) dtau
 
-All functions take a `CurvatureField` and span-space positions v.
+All functions take a `CurvatureField` and span-space positions v.  The plural forms
+(`fit_lines`, `lac_deviations`) do many pieces of a curve in one vectorised pass.
 """
 import numpy as np
 
 from .curvature import _gauss_w, _gauss_x
 
 
-def pointwise_alpha(field, v):
-    """LCG slope at v; nan where undefined (curvature extrema, constant or zero curvature)."""
-    g, g1, h = field.log_derivatives(v)
+def _alpha(field, v, g, g1, h):
     span = np.clip(np.floor(np.asarray(v)).astype(int), 0, field.spans - 1)
     with np.errstate(divide="ignore", invalid="ignore"):
         alpha = (g1 - g * h) / g ** 2
     return np.where(field.constant[span] | ~np.isfinite(alpha), np.nan, alpha)
 
 
+def _lcg(kappa, g, speed):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return -np.log(np.abs(kappa)), np.log(speed / np.abs(g))
+
+
+def pointwise_alpha(field, v):
+    """LCG slope at v; nan where undefined (curvature extrema, constant or zero curvature)."""
+    return _alpha(field, v, *field.log_derivatives(v))
+
+
 def lcg_points(field, v):
     """(log rho, log(rho |ds/drho|)) at v."""
-    g, _, _ = field.log_derivatives(v)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return -np.log(np.abs(field.curvature(v))), np.log(field.speed(v) / np.abs(g))
+    kappa, g, _, _, speed = field.local(v)
+    return _lcg(kappa, g, speed)
+
+
+def alpha_and_lcg_points(field, v):
+    """(pointwise alpha, log rho, log(rho |ds/drho|)) at v from one evaluation."""
+    kappa, g, g1, h, speed = field.local(v)
+    return (_alpha(field, v, g, g1, h), *_lcg(kappa, g, speed))
 
 
 def fit_line(x, y):
     """Least-squares line y = slope x + intercept: (slope, intercept, R^2, max |residual|)."""
+    if np.size(x) == 0:
+        return (np.nan,) * 4
+    return tuple(float(c[0]) for c in fit_lines(x, y, [0]))
+
+
+def fit_lines(x, y, starts):
+    """fit_line on each segment x[starts[k]:starts[k + 1]] (the last one runs to the end;
+    none empty): arrays (slope, intercept, R^2, max |residual|), nan where a segment has
+    fewer than 3 finite points or no spread in x."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    starts = np.asarray(starts, dtype=int)
     ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
-    if len(x) < 3 or np.ptp(x) <= 1e-12 * max(1.0, np.abs(x).max()):
-        return np.nan, np.nan, np.nan, np.nan
-    slope, intercept = np.polyfit(x, y, 1)
-    residual = y - (slope * x + intercept)
-    total = np.sum((y - y.mean()) ** 2)
-    r2 = 1.0 - np.sum(residual ** 2) / total if total > 0 else 1.0
-    return float(slope), float(intercept), float(r2), float(np.abs(residual).max())
+    segment = np.repeat(np.arange(len(starts)), np.diff(np.append(starts, len(x))))
+
+    def total(values):
+        return np.add.reduceat(np.where(ok, values, 0.0), starts)
+
+    count = total(np.ones_like(x))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mx, my = total(x) / count, total(y) / count
+        dx, dy = x - mx[segment], y - my[segment]
+        sxx, sxy, syy = total(dx * dx), total(dx * dy), total(dy * dy)
+        slope = sxy / sxx
+        intercept = my - slope * mx
+        residual = np.abs(y - (slope[segment] * x + intercept[segment]))
+        r2 = np.where(syy > 0, 1.0 - total(residual ** 2) / syy, 1.0)
+    worst = np.fmax.reduceat(np.where(ok, residual, np.nan), starts)
+    spread = (np.fmax.reduceat(np.where(ok, x, np.nan), starts)
+              - np.fmin.reduceat(np.where(ok, x, np.nan), starts))
+    reach = np.fmax.reduceat(np.where(ok, np.abs(x), np.nan), starts)
+    defined = (count >= 3) & (spread > 1e-12 * np.fmax(1.0, reach))
+    return tuple(np.where(defined, c, np.nan) for c in (slope, intercept, r2, worst))
 
 
-def el_terms(field, v, alpha):
-    """(kappa_ss, (alpha + 1) kappa_s^2 / kappa) at v: their difference is eq. (26)'s residual."""
-    g, g1, h = field.log_derivatives(v)
-    kappa, speed = field.curvature(v), field.speed(v)
-    with np.errstate(invalid="ignore", over="ignore"):
+def _el(kappa, g, g1, h, speed, alpha):
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
         kappa_ss = kappa * (g ** 2 + g1 - g * h) / speed ** 2
         return kappa_ss, (alpha + 1) * kappa * g ** 2 / speed ** 2
 
 
-def _gauss_nodes(v0, v1):
-    """Gauss-Legendre nodes and weights (in span space) covering [v0, v1] span by span."""
-    cuts = np.unique(np.concatenate([[v0, v1], np.arange(np.ceil(v0), np.floor(v1) + 1)]))
-    cuts = cuts[(cuts >= v0) & (cuts <= v1)]
-    lo, width = cuts[:-1, None], np.diff(cuts)[:, None]
-    return (lo + width * _gauss_x).ravel(), (width * _gauss_w).ravel()
+def el_terms(field, v, alpha):
+    """(kappa_ss, (alpha + 1) kappa_s^2 / kappa) at v: their difference is eq. (26)'s residual."""
+    return _el(*field.local(v), alpha)
+
+
+def _gauss_nodes(field, v0, v1):
+    """Gauss-Legendre nodes and weights (in span space) covering each [v0[k], v1[k]] on the
+    field's quadrature intervals (spans, or parts of strongly rational spans), and the index
+    k of each node's range."""
+    v0, v1 = np.atleast_1d(np.asarray(v0, dtype=float)), np.atleast_1d(np.asarray(v1, dtype=float))
+    cuts = field.quadrature_cuts
+    first = np.clip(np.searchsorted(cuts, v0, side="right") - 1, 0, len(cuts) - 2)
+    last = np.clip(np.searchsorted(cuts, v1, side="left"), first + 1, len(cuts) - 1)
+    pieces = last - first
+    k = np.repeat(np.arange(len(v0)), pieces)
+    j = np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces) + first[k]
+    lo, hi = np.maximum(cuts[j], v0[k]), np.minimum(cuts[j + 1], v1[k])
+    keep = hi > lo
+    lo, width, k = lo[keep], (hi - lo)[keep, None], k[keep]
+    nodes, weights = lo[:, None] + width * _gauss_x, width * _gauss_w
+    return nodes.ravel(), weights.ravel(), np.repeat(k, len(_gauss_x))
 
 
 def lac_energy(field, alpha, v0=None, v1=None):
     """J_LAC of paper 001, eq. (18), over [v0, v1] (default: the whole curve)."""
-    nodes, weights = _gauss_nodes(0.0 if v0 is None else v0, field.spans if v1 is None else v1)
-    g, _, _ = field.log_derivatives(nodes)
+    nodes, weights, _ = _gauss_nodes(field, 0.0 if v0 is None else v0,
+                                     field.spans if v1 is None else v1)
+    kappa, g, _, _, speed = field.local(nodes)
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        rho = 1.0 / np.abs(field.curvature(nodes))
-        integrand = np.sqrt(field.speed(nodes) ** 2 + alpha ** 2 * rho ** (2 * alpha) * g ** 2)
+        rho = 1.0 / np.abs(kappa)
+        integrand = np.sqrt(speed ** 2 + alpha ** 2 * rho ** (2 * alpha) * g ** 2)
     return float(integrand @ weights)
 
 
@@ -76,15 +126,24 @@ def lac_deviation(field, alpha, v0=None, v1=None):
     residual over arc length, ||kappa_ss - (alpha+1) kappa_s^2/kappa|| / (||kappa_ss|| +
     ||(alpha+1) kappa_s^2/kappa||), in [0, 1]; 0 on an LAC.  Points where the terms are
     undefined (zero curvature) are left out; nan when nothing is left."""
-    nodes, weights = _gauss_nodes(0.0 if v0 is None else v0, field.spans if v1 is None else v1)
-    a, b = el_terms(field, nodes, alpha)
-    ds = weights * field.speed(nodes)
+    return float(lac_deviations(field, alpha, 0.0 if v0 is None else v0,
+                                field.spans if v1 is None else v1)[0])
+
+
+def lac_deviations(field, alpha, v0, v1):
+    """lac_deviation for each range [v0[k], v1[k]] (arrays) with slope alpha[k] (or one
+    alpha for all)."""
+    ranges = np.size(v0)
+    nodes, weights, k = _gauss_nodes(field, v0, v1)
+    kappa, g, g1, h, speed = field.local(nodes)
+    a, b = _el(kappa, g, g1, h, speed, np.broadcast_to(alpha, (ranges,))[k])
     ok = np.isfinite(a) & np.isfinite(b)
-    if not ok.any():
-        return np.nan
+    ds = np.where(ok, weights * speed, 0.0)
 
     def norm(x):
-        return np.sqrt(np.sum(x[ok] ** 2 * ds[ok]))
+        return np.sqrt(np.bincount(k, np.where(ok, x, 0.0) ** 2 * ds, minlength=ranges))
 
     scale = norm(a) + norm(b)
-    return float(norm(a - b) / scale) if scale > 0 else 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        deviation = np.where(scale > 0, norm(a - b) / scale, 0.0)
+    return np.where(np.bincount(k, ok, minlength=ranges) > 0, deviation, np.nan)

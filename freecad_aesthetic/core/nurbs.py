@@ -91,7 +91,13 @@ class NurbsCurve:
         return np.unique(k)
 
     def point(self, u):
-        h = BSpline(self.knots, self.homogeneous(), self.degree, extrapolate=False)(u)
+        """Points at parameters u; NaN outside the domain."""
+        lo, hi = self.domain
+        u = np.asarray(u, dtype=float)
+        # At the end of the domain scipy picks the knot interval to the right, which is empty
+        # when the last knot of the domain is repeated: evaluate a hair to its left instead.
+        inside = np.where(u == hi, np.nextafter(hi, lo), u)
+        h = BSpline(self.knots, self.homogeneous(), self.degree, extrapolate=False)(inside)
         return h[..., :-1] / h[..., -1:]
 
 
@@ -103,7 +109,9 @@ def plane_normal(points, rtol=1e-9):
     sign of curvature does not depend on how the curve was built.
     """
     centred = points - points.mean(axis=0)
-    _, sigma, vt = np.linalg.svd(centred, full_matrices=True)
+    # The SVD of QR's small triangle: the same singular values and directions, without the
+    # n x n left factor of a full SVD of n points.
+    _, sigma, vt = np.linalg.svd(np.linalg.qr(centred, mode="r"), full_matrices=True)
     if sigma[0] == 0:
         raise ValueError("degenerate curve: all its poles coincide")
     if len(sigma) > 2 and sigma[2] > rtol * sigma[0]:

@@ -10,7 +10,8 @@ from .nurbs import NurbsCurve
 PIECE_SAMPLES = 96        # LCG samples per piece (and at least this many per span in it / 4)
 EXTREMUM_MARGIN = 0.1     # fraction of a piece's arc length left out of its alpha range and LCG
                           # fit next to a curvature extremum, where alpha runs off to infinity
-                          # like 1 / (s - s_extremum)^2
+                          # like 1 / (s - s_extremum)^2, and next to an inflection, where
+                          # log rho runs off to infinity and every curve's LCG tends to slope -1
 
 
 @dataclass(frozen=True)
@@ -78,63 +79,66 @@ class CurvatureReport:
         self._boundaries = boundaries
         self.extrema, self.inflections, self.discontinuities = [], [], []
         jumps = field.knot_jumps()
-        for v, kind in zip(boundaries[1:-1], kinds):
-            u, s, point = self._locate(v)
+        inner = boundaries[1:-1]
+        kappa = field.curvature(inner).tolist()
+        for j, (v, kind, (u, s, point)) in enumerate(zip(inner, kinds, self._locate(inner))):
             if kind in ("max", "min"):
-                self.extrema.append(Extremum(u, kind, float(field.curvature(v)), s, point,
-                                             bool(v == np.floor(v))))
+                self.extrema.append(Extremum(u, kind, kappa[j], s, point, bool(v == np.floor(v))))
             elif kind == "inflection":
                 self.inflections.append(u)
             elif kind == "discontinuity":
                 k = int(v) - 1
                 self.discontinuities.append(Discontinuity(
                     u, float(jumps[0][k]), float(jumps[1][k]), float(jumps[2][k]), s, point))
-        at_extremum = [False] + [k in ("max", "min", "transition") for k in kinds] + [False]
-        self.pieces = [self._piece(v0, v1, trend, (at_extremum[j], at_extremum[j + 1]))
-                       for j, (v0, v1, trend) in enumerate(zip(boundaries[:-1], boundaries[1:],
-                                                               trends))]
+        trimmed = np.array([False] + [k != "discontinuity" for k in kinds] + [False])
+        self.pieces = self._pieces(boundaries, np.array(trends), trimmed)
         self.is_monotone = not self.extrema and not self.discontinuities
 
     # -- helpers -----------------------------------------------------------------------------
     def _locate(self, v):
-        u = float(self._from_curve(float(self.field.to_parameter(v))))
-        point = tuple(float(c) for c in self.field.curve.point(self.field.to_parameter(v)))
-        if len(point) == 2:
-            point += (0.0,)
-        return u, float(self.field.arc_length(v)), point
-
-    def _uniform_in_arc_length(self, v0, v1, count, trimmed):
-        s0, s1 = self.field.arc_length(np.array([v0, v1]))
-        margin = EXTREMUM_MARGIN * (s1 - s0)
-        s = np.linspace(s0 + margin * trimmed[0], s1 - margin * trimmed[1], count)
-        grid = np.linspace(v0, v1, 4 * count)
-        return np.interp(s, self.field.arc_length(grid), grid)
+        """[(u, s, point)] for span-space positions v (an array)."""
+        t = self.field.to_parameter(v)
+        u = np.asarray(self._from_curve(t), dtype=float).tolist()
+        points = self.field.curve.point(t)
+        if points.shape[1] == 2:
+            points = np.column_stack([points, np.zeros(len(t))])
+        return list(zip(u, self.field.arc_length(v).tolist(), map(tuple, points.tolist())))
 
     def _v(self, u):
         return self.field.to_span_space(self._to_curve(np.asarray(u, dtype=float)))
 
-    def _piece(self, v0, v1, trend, trimmed):
-        """trimmed: (start, end) flags, True where that end is at an extremum."""
+    def _pieces(self, boundaries, trends, trimmed):
+        """All pieces in one vectorised pass.  trimmed[j]: boundary j is an extremum or an
+        inflection, so the samples keep EXTREMUM_MARGIN of the arc length away from it."""
         field = self.field
-        count = max(PIECE_SAMPLES, int(PIECE_SAMPLES / 4 * (np.ceil(v1) - np.floor(v0))))
-        v = self._uniform_in_arc_length(v0, v1, count, trimmed)
-        if trend == 0:
-            alpha = np.full(1, np.nan)
-            fit = (np.nan,) * 4
-            deviation = np.nan
-        else:
-            alpha = lcg.pointwise_alpha(field, v)
-            fit = lcg.fit_line(*lcg.lcg_points(field, v))
-            deviation = (lcg.lac_deviation(field, fit[0], v[0], v[-1])
-                         if np.isfinite(fit[0]) else np.nan)
-        finite = alpha[np.isfinite(alpha)]
-        ends = self._from_curve(field.to_parameter(np.array([v0, v1])))
-        kappa = field.curvature(np.array([v0 + 1e-12, v1 - 1e-12]))
-        return Piece(float(ends[0]), float(ends[1]), float(field.arc_length(v0)),
-                     float(field.arc_length(v1)), TRENDS[trend], float(kappa[0]),
-                     float(kappa[1]),
-                     float(finite.min()) if finite.size else np.nan,
-                     float(finite.max()) if finite.size else np.nan, *fit, deviation)
+        v0, v1 = boundaries[:-1], boundaries[1:]
+        s = field.arc_length(boundaries)
+        s0, s1 = s[:-1], s[1:]
+        count = np.maximum(PIECE_SAMPLES,
+                           (PIECE_SAMPLES / 4 * (np.ceil(v1) - np.floor(v0))).astype(int))
+        starts = np.cumsum(count) - count
+        piece = np.repeat(np.arange(len(count)), count)
+        margin = EXTREMUM_MARGIN * (s1 - s0)
+        first, last = s0 + margin * trimmed[:-1], s1 - margin * trimmed[1:]
+        fraction = (np.arange(count.sum()) - starts[piece]) / (count[piece] - 1)
+        v = field.at_arc_length(first[piece] + (last - first)[piece] * fraction)
+        v = np.clip(v, v0[piece], v1[piece])   # uniform in arc length, inside the piece
+        varying = trends != 0
+        alpha, x, y = lcg.alpha_and_lcg_points(field, v)
+        alpha = np.where(varying[piece], alpha, np.nan)
+        alpha_min, alpha_max = np.fmin.reduceat(alpha, starts), np.fmax.reduceat(alpha, starts)
+        fits = [np.where(varying, c, np.nan) for c in lcg.fit_lines(x, y, starts)]
+        deviation = np.full(len(count), np.nan)
+        fitted = np.isfinite(fits[0])
+        if fitted.any():
+            deviation[fitted] = lcg.lac_deviations(field, fits[0][fitted], v[starts][fitted],
+                                                   v[starts + count - 1][fitted])
+        ends = np.asarray(self._from_curve(field.to_parameter(boundaries)), dtype=float)
+        kappa0, kappa1 = field.curvature(v0 + 1e-12), field.curvature(v1 - 1e-12)
+        columns = [c.tolist() for c in (ends[:-1], ends[1:], s0, s1, kappa0, kappa1, alpha_min,
+                                        alpha_max, *fits, deviation)]
+        return [Piece(*row[:4], TRENDS[trend], *row[4:])
+                for trend, *row in zip(trends.tolist(), *columns)]
 
     # -- the macro API ---------------------------------------------------------------------
     @property
@@ -199,14 +203,16 @@ class CurvatureReport:
         else:
             lines.append("  not planar: curvature unsigned (|r' x r''| / |r'|^3)")
         if self.is_straight:
-            lines.append("  straight: the curvature is zero everywhere")
-            return "\n".join(lines)
-        sample = self.sample(8)["curvature"]
-        lines.append(f"  curvature from {np.nanmin(sample):.6g} to {np.nanmax(sample):.6g}")
-        verdict = "monotone" if self.is_monotone else "NOT monotone"
-        lines.append(f"  curvature is {verdict}: {len(self.extrema)} extremum(a), "
-                     f"{len(self.inflections)} inflection(s), "
-                     f"{len(self.discontinuities)} discontinuity(ies)")
+            lines.append("  straight: the curvature is zero everywhere"
+                         + (f", with {len(self.discontinuities)} corner(s)"
+                            if self.discontinuities else ""))
+        else:
+            sample = self.sample(8)["curvature"]
+            lines.append(f"  curvature from {np.nanmin(sample):.6g} to {np.nanmax(sample):.6g}")
+            verdict = "monotone" if self.is_monotone else "NOT monotone"
+            lines.append(f"  curvature is {verdict}: {len(self.extrema)} extremum(a), "
+                         f"{len(self.inflections)} inflection(s), "
+                         f"{len(self.discontinuities)} discontinuity(ies)")
         for e in self.extrema:
             lines.append(f"    {e.kind} of |kappa| at u = {e.u:.10g} (s = {e.s:.6g}): "
                          f"kappa = {e.curvature:.6g}{'  [kink at a knot]' if e.at_knot else ''}")
@@ -216,6 +222,8 @@ class CurvatureReport:
             what = f", tangent turns {np.degrees(d.tangent_turn):.3g} deg" if d.tangent_turn else ""
             lines.append(f"    jump at u = {d.u:.10g}: kappa {d.curvature_before:.6g} -> "
                          f"{d.curvature_after:.6g}{what}")
+        if self.is_straight:
+            return "\n".join(lines)
         lines.append("  pieces (|kappa| trend, pointwise alpha range, fitted LCG slope, R^2, "
                      "LAC deviation):")
         for p in self.pieces:

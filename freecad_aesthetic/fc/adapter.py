@@ -6,77 +6,104 @@ for conics); when that conversion changes
 the parameterisation (a circle's angle is not a rational B-spline parameter), reported
 parameters are mapped back to the edge's by projecting points, so the report still speaks the
 edge's parameters.
+
+An edge's Curve already carries the edge's (and so a document object's) Placement.
 """
 import numpy as np
 import Part
 
 from ..core import CurvatureReport, NurbsCurve
 
-PARAMETER_CHECKS = 7   # points at which a conversion is checked to keep the parameters
+# Uneven fractions of the range at which a conversion is checked to keep the parameters: a
+# conversion that differs only inside its spans agrees at evenly spaced points (a full circle's
+# three 120-degree spans meet the angle at every sixth of the range).
+PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
+INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
 
 
 def curve_and_range(shape):
     """(Part curve, first, last) of an edge, a one-edge shape, or a bare Part curve."""
     if isinstance(shape, Part.Shape):
+        if shape.isNull():
+            raise ValueError("analyze() got an empty (null) shape: pass an edge")
         edges = shape.Edges
         if len(edges) != 1:
-            raise ValueError(f"analyze() takes one edge; this {shape.ShapeType} has "
-                             f"{len(edges)}: analyse its Edges one by one")
+            what = "no edge" if not edges else f"{len(edges)} edges: analyse them one by one"
+            raise ValueError(f"analyze() takes one edge; this {shape.ShapeType} has {what}")
         edge = edges[0]
-        if edge.isNull() or edge.Length <= 0:
+        if edge.Degenerated or edge.Length <= 0:   # degenerated: a sphere's pole, no curve
             raise ValueError("degenerate edge: it has zero length")
         first, last = edge.ParameterRange
         return edge.Curve, first, last
     if all(hasattr(shape, a) for a in ("FirstParameter", "LastParameter", "value", "toShape")):
         return shape, shape.FirstParameter, shape.LastParameter
-    raise TypeError(f"analyze() needs a Part.Edge or a Part curve, got {type(shape).__name__}")
+    hint = ": pass its .Shape or one of its Edges" if hasattr(shape, "Shape") else ""
+    raise TypeError(f"analyze() needs a Part.Edge or a Part curve, got "
+                    f"{type(shape).__name__}{hint}")
 
 
 def to_nurbs(curve, first, last):
     """(NurbsCurve, to_curve, from_curve) for a Part curve on [first, last]."""
-    if not (np.isfinite(first) and np.isfinite(last)) or last <= first:
+    bounded = np.all(np.abs([first, last]) < INFINITE_PARAMETER)   # False for NaN too
+    if not bounded or last <= first:
         raise ValueError(f"the curve has no finite parameter range ({first}, {last}): "
                          "trim it to an edge first")
-    if isinstance(curve, Part.BSplineCurve):
-        bspline = curve
-        if (first, last) != (curve.FirstParameter, curve.LastParameter):
-            bspline = curve.copy()
-            bspline.segment(first, last)
-    elif isinstance(curve, Part.BezierCurve) and (first, last) == (0.0, 1.0):
-        bspline = curve
-    else:
-        # The edge conversion is exact for conics (rational); Curve.toBSpline approximates.
-        bspline = Part.Edge(curve, first, last).toNurbs().Edges[0].Curve
-    nurbs = _arrays(bspline)
-    lo, hi = nurbs.domain
-    samples = np.linspace(first, last, PARAMETER_CHECKS)
-    if np.allclose((lo, hi), (first, last), rtol=0, atol=1e-12 * max(1.0, abs(last - first))):
+    if isinstance(curve, (Part.BSplineCurve, Part.BezierCurve)):
+        return _arrays(curve, first, last), None, None
+    # The edge conversion is exact for conics (rational); Curve.toBSpline approximates.
+    converted = Part.Edge(curve, first, last).toNurbs().Edges[0]
+    target_range = converted.ParameterRange
+    target = converted.Curve
+    nurbs = _arrays(target, *target_range)
+    span = last - first
+    if np.allclose(target_range, (first, last), rtol=0, atol=1e-12 * max(1.0, span)):
         scale = max(1e-300, float(np.ptp(nurbs.poles, axis=0).max()))
-        gap = max((curve.value(u) - bspline.value(u)).Length for u in samples)
+        samples = first + span * np.array(PARAMETER_CHECKS)
+        gap = max((curve.value(u) - target.value(u)).Length for u in samples)
         if gap <= 1e-9 * scale:
             return nurbs, None, None
-    return nurbs, _mapper(curve, bspline), _mapper(bspline, curve)
+    return (nurbs, _mapper(curve, target, (first, last), target_range),
+            _mapper(target, curve, target_range, (first, last)))
 
 
-def _arrays(curve):
-    poles = np.array([tuple(p) for p in curve.getPoles()], dtype=float)
-    weights = np.array(curve.getWeights(), dtype=float)
-    degree = curve.Degree
-    if isinstance(curve, Part.BezierCurve):
-        knots = np.repeat([0.0, 1.0], degree + 1)
+def _arrays(curve, first, last):
+    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters."""
+    piece = curve
+    if (first, last) != (curve.FirstParameter, curve.LastParameter):
+        piece = curve.copy()
+        piece.segment(first, last)
+    poles = np.array([tuple(p) for p in piece.getPoles()], dtype=float)
+    weights = np.array(piece.getWeights(), dtype=float)
+    degree = piece.Degree
+    if isinstance(piece, Part.BezierCurve):
+        # segment() rescales a Bezier piece to [0, 1]: the clamped knots put u back.
+        knots = np.repeat([first, last], degree + 1)
         return NurbsCurve(degree, knots, poles, weights)
     return NurbsCurve.from_knots_and_multiplicities(
-        degree, curve.getKnots(), curve.getMultiplicities(), poles, weights,
-        periodic=curve.isPeriodic())
+        degree, piece.getKnots(), piece.getMultiplicities(), poles, weights,
+        periodic=piece.isPeriodic())
 
 
-def _mapper(source, target):
-    """Parameter map source -> target through the points of `source` (vectorised)."""
+def _mapper(source, target, source_range, target_range):
+    """Parameter map source -> target through the points of `source` (arrays in and out).
+
+    Projection on a periodic curve answers in one period and wraps at the seam; the answer is
+    moved by whole periods next to the linear guess, which keeps it in target_range."""
+    (s0, s1), (t0, t1) = source_range, target_range
+    period = target.period() if target.isPeriodic() else None
+
     def mapped(u):
         u = np.asarray(u, dtype=float)
-        flat = [target.parameter(source.value(float(x))) if np.isfinite(x) else np.nan
-                for x in u.ravel()]
-        return np.array(flat, dtype=float).reshape(u.shape)
+        out = np.full(u.shape, np.nan)
+        for index, x in np.ndenumerate(u):
+            if not np.isfinite(x):
+                continue
+            raw = target.parameter(source.value(float(x)))
+            if period:
+                guess = t0 + (x - s0) * (t1 - t0) / (s1 - s0)
+                raw += period * round((guess - raw) / period)
+            out[index] = raw
+        return out
     return mapped
 
 

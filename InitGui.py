@@ -1,0 +1,32 @@
+"""FreeCAD GUI entry point: the Aesthetic Curves workbench, nothing more.
+
+FreeCAD runs this file in a namespace of its own: names defined here are not visible inside the
+methods below, so each method imports what it needs.
+"""
+import FreeCADGui
+
+
+class AestheticWorkbench(FreeCADGui.Workbench):
+    MenuText = "Aesthetic Curves"
+    ToolTip = ("Curvature analysis for styling curves: extrema, inflections, monotone pieces, "
+               "the logarithmic curvature graph and its slope alpha")
+
+    def __init__(self):
+        import importlib.util
+        import os
+        # find_spec locates the package without importing it (numpy, scipy) at start-up.
+        package = os.path.dirname(importlib.util.find_spec("freecad_aesthetic").origin)
+        self.__class__.Icon = os.path.join(os.path.dirname(package), "resources", "icons",
+                                           "AestheticWorkbench.svg")
+
+    def Initialize(self):
+        from freecad_aesthetic.gui import commands
+        names = list(commands.COMMANDS)
+        self.appendToolbar("Aesthetic analysis", names)
+        self.appendMenu("&Aesthetic", names)
+
+    def GetClassName(self):
+        return "Gui::PythonWorkbench"
+
+
+FreeCADGui.addWorkbench(AestheticWorkbench)

@@ -1,0 +1,153 @@
+"""Batched polynomials in the Bernstein basis on [0, 1], and their exact real roots.
+
+Arrays hold the coefficients b_0 .. b_n on axis 0 (lowest index first), spans on axis 1 and
+vector components after that.  The Bernstein basis is the well-conditioned one on [0, 1]:
+products and derivatives keep their digits where expanded power forms cancel, every value lies
+in the convex hull of the coefficients, and the number of sign changes of the coefficients
+bounds the number of roots (Descartes' rule), so subdivision isolates every root.
+"""
+import math
+
+import numpy as np
+
+ISOLATION_WIDTH = 1e-12   # an interval this narrow still holding several sign changes is one
+                          # multiple root (or a cluster): odd multiplicity counts once
+
+
+def _binomials(n):
+    return np.array([math.comb(n, i) for i in range(n + 1)], dtype=float)
+
+
+def _column(values, ndim):
+    return values.reshape((-1,) + (1,) * (ndim - 1))
+
+
+def from_power(c):
+    """Bernstein coefficients from power coefficients in scipy PPoly order (highest first)."""
+    n = c.shape[0] - 1
+    ascending = c[::-1]
+    out = np.zeros_like(ascending)
+    for i in range(n + 1):
+        for k in range(i + 1):
+            out[i] += math.comb(i, k) / math.comb(n, k) * ascending[k]
+    return out
+
+
+def multiply(a, b):
+    m, n = a.shape[0] - 1, b.shape[0] - 1
+    shape = (m + n + 1,) + np.broadcast_shapes(a.shape[1:], b.shape[1:])
+    out = np.zeros(shape)
+    scaled_b = b * _column(_binomials(n), b.ndim)
+    for i in range(m + 1):
+        out[i:i + n + 1] += math.comb(m, i) * a[i] * scaled_b
+    return out / _column(_binomials(m + n), len(shape))
+
+
+def elevate(a, degree):
+    """The same polynomial written with `degree` >= its own."""
+    while a.shape[0] - 1 < degree:
+        n = a.shape[0] - 1
+        i = _column(np.arange(1, n + 1, dtype=float) / (n + 1), a.ndim)
+        a = np.concatenate([a[:1], i * a[:-1] + (1 - i) * a[1:], a[-1:]])
+    return a
+
+
+def add(*terms):
+    degree = max(t.shape[0] - 1 for t in terms)
+    return sum(elevate(t, degree) for t in terms)
+
+
+def derivative(a):
+    n = a.shape[0] - 1
+    if n == 0:
+        return np.zeros_like(a)
+    return n * (a[1:] - a[:-1])
+
+
+def cross2(a, b):
+    return add(multiply(a[..., 0], b[..., 1]), -multiply(a[..., 1], b[..., 0]))
+
+
+def cross3(a, b):
+    return np.stack([add(multiply(a[..., i], b[..., j]), -multiply(a[..., j], b[..., i]))
+                     for i, j in ((1, 2), (2, 0), (0, 1))], axis=-1)
+
+
+def dot(a, b):
+    return add(*(multiply(a[..., i], b[..., i]) for i in range(a.shape[-1])))
+
+
+def split(b, t=0.5):
+    """de Casteljau: (left, right) coefficients on [0, t] and [t, 1], each rescaled to [0, 1]."""
+    n = b.shape[0] - 1
+    rows = [b]
+    for _ in range(n):
+        rows.append((1 - t) * rows[-1][:-1] + t * rows[-1][1:])
+    left = np.stack([r[0] for r in rows])
+    right = np.stack([r[-1] for r in rows[::-1]])
+    return left, right
+
+
+def evaluate(b, tau):
+    """Values of polynomial columns b (n+1, k) at tau (k,), by de Casteljau."""
+    row = b
+    while row.shape[0] > 1:
+        row = (1 - tau) * row[:-1] + tau * row[1:]
+    return row[0]
+
+
+def _sign_changes(b):
+    signs = np.sign(b)
+    # Zeros take the sign before them, so a zero between equal signs is no change.
+    for i in range(1, len(signs)):
+        signs[i] = np.where(signs[i] == 0, signs[i - 1], signs[i])
+    return np.sum(signs[1:] * signs[:-1] < 0, axis=0)
+
+
+def roots(b, spans=None, refinements=60):
+    """Real roots of odd multiplicity inside (0, 1) of the polynomial columns b (n+1, m).
+
+    Returns (span index, tau) arrays.  Intervals are halved while their coefficients change
+    sign more than once, then the single root of each is found by bisection on de Casteljau
+    values.  Roots at exactly 0 or 1 are left to the caller (they are knots)."""
+    m = b.shape[1]
+    index = np.arange(m) if spans is None else np.asarray(spans)
+    coefficients = b[:, index]
+    lo, width = np.zeros(len(index)), np.ones(len(index))
+    found_span, found_lo, found_width = [np.empty(0, int)], [np.empty(0)], [np.empty(0)]
+    found_coef = [np.empty((b.shape[0], 0))]
+    clusters_span, clusters_tau = [], []
+    while len(index):
+        changes = _sign_changes(coefficients)
+        single = changes == 1
+        found_span.append(index[single])
+        found_lo.append(lo[single])
+        found_width.append(width[single])
+        found_coef.append(coefficients[:, single])
+        narrow = (changes > 1) & (width <= ISOLATION_WIDTH)
+        odd = narrow & (np.sign(coefficients[0]) * np.sign(coefficients[-1]) < 0)
+        clusters_span.append(index[odd])
+        clusters_tau.append(lo[odd] + width[odd] / 2)
+        more = (changes > 1) & ~narrow
+        left, right = split(coefficients[:, more])
+        index = np.concatenate([index[more]] * 2)
+        lo = np.concatenate([lo[more], lo[more] + width[more] / 2])
+        width = np.concatenate([width[more] / 2] * 2)
+        coefficients = np.concatenate([left, right], axis=1)
+    span = np.concatenate(found_span)
+    lo, width = np.concatenate(found_lo), np.concatenate(found_width)
+    coefficients = np.concatenate(found_coef, axis=1)
+    a, z = np.zeros(len(span)), np.ones(len(span))
+    # The sign just right of the interval's start: that of its first non-zero coefficient
+    # (the start itself may be a root, at a knot).
+    signs = np.sign(coefficients)
+    start_sign = signs[np.argmax(signs != 0, axis=0), np.arange(signs.shape[1])]
+    for _ in range(refinements):
+        mid = (a + z) / 2
+        same = np.sign(evaluate(coefficients, mid)) == start_sign
+        a, z = np.where(same, mid, a), np.where(same, z, mid)
+    tau = lo + width * (a + z) / 2
+    span = np.concatenate([span, *clusters_span]).astype(int)
+    tau = np.concatenate([tau, *clusters_tau])
+    inside = (tau > 0) & (tau < 1)
+    return span[inside], tau[inside]

@@ -1,0 +1,2 @@
+"""The workbench's GUI: commands, the Coin3D overlay, the plot panel.  Needs FreeCADGui;
+nothing outside this package imports it."""

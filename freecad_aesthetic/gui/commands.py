@@ -1,0 +1,135 @@
+"""GUI commands: Analyze curvature, Clear analysis.  Importing this module registers them."""
+import os
+
+import numpy as np
+from PySide import QtGui
+
+import FreeCAD
+import FreeCADGui
+
+import freecad_aesthetic as fa
+from ..fc.adapter import edges_of
+from . import overlay
+
+ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
+    __file__)))), "resources", "icons")
+STATUS_SECONDS = 10
+
+
+def tell(message, warning=False):
+    """A message in the Report view and the status bar: never a dialog."""
+    (FreeCAD.Console.PrintWarning if warning else FreeCAD.Console.PrintMessage)(message + "\n")
+    FreeCADGui.getMainWindow().statusBar().showMessage(message, STATUS_SECONDS * 1000)
+
+
+def selected_edges(selection):
+    """([(label, edge, placement)], [problem]) for a getSelectionEx() list: the picked edges
+    of 3D-view selections, all edges of objects picked in the tree.  `placement` takes the
+    object's shape to global coordinates (it differs from identity inside a Part or Body)."""
+    edges, problems = [], []
+    for item in selection:
+        obj = item.Object
+        placement = _container_placement(obj)
+        for subnames in ([[s] for s in item.SubElementNames] or [None]):
+            try:
+                edges += [(label, edge, placement) for label, edge in edges_of(obj, subnames)]
+            except ValueError as error:
+                problems.append(str(error))
+    return edges, problems
+
+
+def _container_placement(obj):
+    if not hasattr(obj, "getGlobalPlacement") or not hasattr(obj, "Placement"):
+        return FreeCAD.Placement()
+    return obj.getGlobalPlacement().multiply(obj.Placement.inverse())
+
+
+def analyze_selection():
+    """Analyse the selected edges: summaries to the Report view, the plot panel, the overlay.
+    Returns the reports."""
+    selection = FreeCADGui.Selection.getSelectionEx()
+    if not selection:
+        tell("Analyze curvature: nothing selected. Select edges in the 3D view or objects in "
+             "the tree.", warning=True)
+        return []
+    edges, problems = selected_edges(selection)
+    reports, drawn = [], []
+    progress = FreeCAD.Base.ProgressIndicator()
+    progress.start("Analysing curvature...", 2 * len(edges))    # analyse, then draw, each
+
+    def step():
+        progress.next()
+        QtGui.QApplication.processEvents()
+
+    try:
+        for label, edge, placement in edges:
+            try:
+                report = fa.analyze(edge, label)
+            except Exception as error:       # any shape the core cannot take: say so, go on
+                problems.append(f"{label}: cannot analyse: {error}")
+            else:
+                reports.append(report)
+                drawn.append((report, _points_on(edge, placement)))
+                FreeCAD.Console.PrintMessage(report.summary() + "\n")
+            step()
+        view = FreeCADGui.ActiveDocument.ActiveView
+        if reports and hasattr(view, "getSceneGraph"):   # not a drawing or spreadsheet view
+            overlay.show(view, overlay.build_overlay(drawn, step))
+    finally:
+        progress.stop()
+    for problem in problems:
+        FreeCAD.Console.PrintWarning(f"Analyze curvature: {problem}\n")
+    if not reports:
+        tell("Analyze curvature: nothing to analyse. " + (problems[0] if problems else
+             "The selection has no edges."), warning=True)
+        return []
+    tell(f"Analyze curvature: drawing the plots of {len(reports)} edge(s)...")
+    from . import panel                     # matplotlib's Qt canvas only when needed
+    panel.show_analysis(reports)
+    extrema = sum(len(r.extrema) for r in reports)
+    inflections = sum(len(r.inflections) for r in reports)
+    tell(f"Analyze curvature: {len(reports)} edge(s), {extrema} extremum(a), "
+         f"{inflections} inflection(s)" + (f"; {len(problems)} skipped (see the Report "
+                                           "view)" if problems else ""), warning=bool(problems))
+    return reports
+
+
+def _points_on(edge, placement):
+    def points(u):
+        return np.array([tuple(placement.multVec(edge.valueAt(float(x)))) for x in u])
+    return points
+
+
+class AnalyzeCurvature:
+    def GetResources(self):
+        return {"Pixmap": os.path.join(ICONS, "AestheticAnalyze.svg"),
+                "MenuText": "Analyze curvature",
+                "ToolTip": "Curvature extrema, inflections, monotone pieces and their "
+                           "logarithmic curvature graph (slope alpha) of the selected edges, "
+                           "or of all edges of the selected objects"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and bool(FreeCADGui.Selection.getSelection())
+
+    def Activated(self):
+        analyze_selection()
+
+
+class ClearAnalysis:
+    def GetResources(self):
+        return {"Pixmap": os.path.join(ICONS, "AestheticClear.svg"),
+                "MenuText": "Clear analysis",
+                "ToolTip": "Remove the painted curves and feature markers from the 3D views"}
+
+    def IsActive(self):
+        return overlay.shown()
+
+    def Activated(self):
+        removed = overlay.clear()
+        tell(f"Clear analysis: removed the analysis from {removed} view(s)")
+
+
+COMMANDS = {"Aesthetic_AnalyzeCurvature": AnalyzeCurvature(),
+            "Aesthetic_ClearAnalysis": ClearAnalysis()}
+for _name, _command in COMMANDS.items():
+    FreeCADGui.addCommand(_name, _command)

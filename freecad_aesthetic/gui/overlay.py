@@ -1,0 +1,169 @@
+"""The analysis drawn into the 3D view as Coin3D nodes, not document objects: nothing to undo,
+nothing saved with the file.
+
+One overlay per 3D view, a separator named OVERLAY_NAME at the end of the view's scene graph:
+
+    OVERLAY_NAME           SoSeparator
+      SoPickStyle          UNPICKABLE: clicks go through to the edges underneath
+      "curve"              per analysed edge: SoCoordinate3, then "outline" (dark, wide) and
+                           "paint" (per-vertex colours) SoLineSets, one polyline per piece
+      "max", "min",        SoAnnotation (drawn on top) of marker spheres / cubes,
+      "inflection",        one SoSeparator(SoTranslation, shape) per feature
+      "discontinuity"
+"""
+import numpy as np
+from pivy import coin
+
+import FreeCAD
+import FreeCADGui
+
+from .. import plots
+
+OVERLAY_NAME = "AestheticAnalysis"
+LINE_WIDTH = 6.0
+OUTLINE_WIDTH = 3.0
+OUTLINE_COLOUR = (0.15, 0.15, 0.15)
+MARKER_SIZE = 0.009    # marker radius as a fraction of the analysed edges' bounding-box diagonal
+FEATURE_KINDS = ("max", "min", "inflection", "discontinuity")
+
+
+def build_overlay(analyses, step=None):
+    """The overlay node for [(report, points)], `points(u)` giving the (n, 3) global points at
+    the report's parameters u.  `step()`, if given, is called after each edge (progress)."""
+    root = coin.SoSeparator()
+    root.setName(OVERLAY_NAME)
+    pick = coin.SoPickStyle()
+    pick.style = coin.SoPickStyle.UNPICKABLE
+    root.addChild(pick)
+    features = {kind: [] for kind in FEATURE_KINDS}
+    every_point = []
+    for report, points in analyses:
+        sample = report.sample(plots.SAMPLES_PER_SPAN)
+        xyz = points(sample["u"])
+        every_point.append(xyz)
+        root.addChild(_painted_curve(xyz, sample["piece"], plots.painted_colours(report, sample)))
+        for kind, us in _feature_parameters(report).items():
+            if us:
+                features[kind].append(points(np.array(us)))
+        if step:
+            step()
+    extent = np.ptp(np.concatenate(every_point), axis=0) if every_point else np.zeros(3)
+    radius = MARKER_SIZE * max(float(np.linalg.norm(extent)), 1e-9)
+    for kind, positions in features.items():
+        root.addChild(_markers(kind, np.concatenate(positions) if positions else [], radius))
+    return root
+
+
+def _feature_parameters(report):
+    return {"max": [e.u for e in report.extrema if e.kind == "max"],
+            "min": [e.u for e in report.extrema if e.kind == "min"],
+            "inflection": list(report.inflections),
+            "discontinuity": [d.u for d in report.discontinuities]}
+
+
+def _painted_curve(xyz, piece, colours):
+    """Coloured polylines, one per piece (colours jump at features instead of blending across
+    them), over a dark outline that keeps light tones visible on any background."""
+    group = coin.SoSeparator()
+    group.setName("curve")
+    coordinates = coin.SoCoordinate3()
+    coordinates.point.setValues(0, len(xyz), xyz.tolist())
+    light = coin.SoLightModel()
+    light.model = coin.SoLightModel.BASE_COLOR      # exact scheme colours, no shading
+    group.addChild(coordinates)
+    group.addChild(light)
+    runs = _run_lengths(piece)
+    dark = coin.SoBaseColor()
+    dark.rgb = OUTLINE_COLOUR
+    group.addChild(_polylines("outline", LINE_WIDTH + OUTLINE_WIDTH, runs, [dark]))
+    paint = coin.SoMaterial()
+    paint.diffuseColor.setValues(0, len(colours), colours.tolist())
+    per_vertex = coin.SoMaterialBinding()
+    per_vertex.value = coin.SoMaterialBinding.PER_VERTEX
+    group.addChild(_polylines("paint", LINE_WIDTH, runs, [paint, per_vertex]))
+    return group
+
+
+def _polylines(name, width, runs, colour_nodes):
+    part = coin.SoSeparator()
+    part.setName(name)
+    style = coin.SoDrawStyle()
+    style.lineWidth = width
+    lines = coin.SoLineSet()
+    lines.numVertices.setValues(0, *runs)
+    for node in (style, *colour_nodes, lines):
+        part.addChild(node)
+    return part
+
+
+def _run_lengths(piece):
+    starts = np.flatnonzero(np.diff(piece)) + 1
+    counts = np.diff(np.concatenate([[0], starts, [len(piece)]])).tolist()
+    return len(counts), counts
+
+
+def _markers(kind, positions, radius):
+    group = coin.SoAnnotation()      # drawn after the scene, over the curve and the shapes
+    group.setName(kind)
+    solid = coin.SoShapeHints()      # back-face culling: without a depth test the far side
+    solid.vertexOrdering = coin.SoShapeHints.COUNTERCLOCKWISE    # would paint over the near
+    solid.shapeType = coin.SoShapeHints.SOLID
+    group.addChild(solid)
+    material = coin.SoMaterial()
+    material.diffuseColor = plots.FEATURE_COLOURS[kind]
+    material.specularColor = (0.15, 0.15, 0.15)   # a cube face towards the light stays dark
+    group.addChild(material)
+    for position in positions:
+        marker = coin.SoSeparator()
+        move = coin.SoTranslation()
+        move.translation = tuple(float(c) for c in position)
+        marker.addChild(move)
+        if plots.FEATURE_MARKERS[kind] == "o":
+            shape = coin.SoSphere()
+            shape.radius = radius
+        else:
+            shape = coin.SoCube()
+            shape.width = shape.height = shape.depth = 1.6 * radius
+        marker.addChild(shape)
+        group.addChild(marker)
+    return group
+
+
+# -- which views show an overlay ------------------------------------------------------------
+def _views():
+    for name in FreeCAD.listDocuments():
+        document = FreeCADGui.getDocument(name)
+        if document is not None:
+            yield from document.mdiViewsOfType("Gui::View3DInventor")
+
+
+def find(view):
+    """The overlay node in a 3D view's scene graph, or None."""
+    scene = view.getSceneGraph()
+    for index in range(scene.getNumChildren()):
+        child = scene.getChild(index)
+        if child.getName() == OVERLAY_NAME:
+            return child
+    return None
+
+
+def show(view, node):
+    """Put `node` in the view, replacing an earlier overlay there."""
+    remove(view)
+    view.getSceneGraph().addChild(node)
+
+
+def remove(view):
+    node = find(view)
+    if node is not None:
+        view.getSceneGraph().removeChild(node)
+    return node is not None
+
+
+def clear():
+    """Remove the overlays from every open 3D view; the number removed."""
+    return sum(remove(view) for view in _views())
+
+
+def shown():
+    return any(find(view) is not None for view in _views())

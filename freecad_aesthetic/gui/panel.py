@@ -1,0 +1,107 @@
+"""The analysis panel: a dock widget (not modal) with the plots and the reports' summaries.
+
+One panel per main window, found again by its object name and reused for each analysis.  It
+docks at the bottom, plots side by side; moved to a side, it stacks them.
+"""
+from matplotlib.figure import Figure
+from PySide import QtCore, QtGui
+
+import FreeCADGui
+
+from .. import plots
+
+try:
+    from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
+except ImportError:      # matplotlib < 3.5
+    from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg, NavigationToolbar2QT
+
+PANEL_NAME = "AestheticAnalysisPanel"
+PANEL_HEIGHT = 430
+TEXT_WIDTH = 380     # the summary's lines are long
+SIDE_AREAS = (QtCore.Qt.LeftDockWidgetArea, QtCore.Qt.RightDockWidgetArea)
+LEGEND = ("<b>Marks</b> (3D view and plots): black ● max |κ|, black ■ min |κ|, magenta ● "
+          "inflection, magenta ■ curvature jump.<br><b>Colour</b>: hue from α (blue α → −∞, "
+          "green, red α → +∞); light where |κ| increases, saturated where it decreases; grey "
+          "where α is undefined (lines, arcs).")
+
+
+class AnalysisPanel(QtGui.QDockWidget):
+    def __init__(self, parent=None):
+        super().__init__("Curvature analysis", parent)
+        self.setObjectName(PANEL_NAME)
+        self.reports = []
+        self.figure = Figure(figsize=(12, 3.5), constrained_layout=True)
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.canvas.setMinimumSize(360, 220)
+        plots_side = QtGui.QWidget()
+        column = QtGui.QVBoxLayout(plots_side)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(NavigationToolbar2QT(self.canvas, plots_side))
+        column.addWidget(self.canvas, 1)
+
+        legend = QtGui.QLabel(LEGEND)
+        legend.setWordWrap(True)
+        self.summary = QtGui.QPlainTextEdit()
+        self.summary.setReadOnly(True)
+        self.summary.setLineWrapMode(QtGui.QPlainTextEdit.NoWrap)
+        self.summary.setFont(QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.FixedFont))
+        clear = QtGui.QPushButton("Clear analysis")
+        clear.setToolTip("Remove the painted curves and markers from the 3D view")
+        clear.clicked.connect(lambda: FreeCADGui.runCommand("Aesthetic_ClearAnalysis"))
+        close = QtGui.QPushButton("Close")
+        close.clicked.connect(self.close)
+        buttons = QtGui.QHBoxLayout()
+        buttons.addStretch(1)
+        buttons.addWidget(clear)
+        buttons.addWidget(close)
+        text_side = QtGui.QWidget()
+        text_side.setMinimumWidth(TEXT_WIDTH)
+        column = QtGui.QVBoxLayout(text_side)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(legend)
+        column.addWidget(self.summary, 1)
+        column.addLayout(buttons)
+
+        self.splitter = QtGui.QSplitter(QtCore.Qt.Horizontal)
+        self.splitter.addWidget(plots_side)
+        self.splitter.addWidget(text_side)
+        self.splitter.setStretchFactor(0, 3)
+        self.splitter.setStretchFactor(1, 1)
+        self.setWidget(self.splitter)
+        self.dockLocationChanged.connect(self._follow_dock_area)
+        self.canvas.mpl_connect("resize_event", self._follow_canvas_shape)
+        self._drawn_side_by_side = None
+
+    def show_reports(self, reports):
+        self.reports = list(reports)
+        self.summary.setPlainText("\n\n".join(r.summary() for r in self.reports))
+        self.redraw()
+
+    def redraw(self):
+        if self.reports:
+            plots.draw_analysis(self.figure, self.reports)   # layout from the canvas' shape
+            self._drawn_side_by_side = plots.side_by_side(self.figure)
+            self.canvas.draw_idle()
+
+    def _follow_dock_area(self, area):
+        side = area in SIDE_AREAS
+        self.splitter.setOrientation(QtCore.Qt.Vertical if side else QtCore.Qt.Horizontal)
+
+    def _follow_canvas_shape(self, event):
+        if self._drawn_side_by_side not in (None, plots.side_by_side(self.figure)):
+            self.redraw()
+
+
+def show_analysis(reports):
+    """Show `reports` in the main window's panel, creating it on first use."""
+    window = FreeCADGui.getMainWindow()
+    panel = window.findChild(QtGui.QDockWidget, PANEL_NAME)
+    if panel is None:
+        panel = AnalysisPanel(window)
+        window.addDockWidget(QtCore.Qt.BottomDockWidgetArea, panel)
+        window.resizeDocks([panel], [PANEL_HEIGHT], QtCore.Qt.Vertical)
+    panel.show()
+    panel.raise_()
+    QtGui.QApplication.processEvents()     # lay the dock out: the plots follow its shape
+    panel.show_reports(reports)
+    return panel

@@ -1,0 +1,248 @@
+"""Plots of curvature analyses: curvature, the logarithmic curvature graph, pointwise alpha.
+
+Matplotlib only, no pyplot and no Qt: `draw_analysis` fills any Figure, so the GUI panel draws
+on a Qt canvas and `save_analysis_png` on an Agg canvas, headless.  Curves are painted with
+paper 000's scheme (hue from alpha, light where |kappa| increases, saturated where it
+decreases), the colours the 3D overlay uses.  Each plot's lines go into a few collections,
+not one artist per piece, so that a selection of many edges still draws in a moment.
+"""
+import numpy as np
+from matplotlib.collections import LineCollection
+
+from .core import CurvatureReport
+from .core.colours import aesthetic_colours
+from .core.report import EXTREMUM_MARGIN
+
+TREND_SIGN = {"increasing": 1, "decreasing": -1, "constant": 0}
+
+# Feature marks, shared with the 3D overlay: black for extrema, magenta (outside the
+# scheme's red..blue hues) for inflections and curvature jumps.
+FEATURE_COLOURS = {"max": (0.05, 0.05, 0.05), "min": (0.05, 0.05, 0.05),
+                   "inflection": (0.85, 0.0, 0.85), "discontinuity": (0.85, 0.0, 0.85)}
+FEATURE_MARKERS = {"max": "o", "min": "s", "inflection": "o", "discontinuity": "s"}
+FEATURE_LABELS = {"max": "max |κ|", "min": "min |κ|", "inflection": "inflection",
+                  "discontinuity": "curvature jump"}
+
+OUTLINE = "0.3"              # dark edge under painted lines: light tones stay visible on white
+ALPHA_VIEW = (-4.0, 5.0)     # widest alpha range shown: alpha runs to +-inf at extrema
+REFERENCE_ALPHAS = {-1.0: "clothoid", 1.0: "log spiral", 2.0: "involute"}
+SAMPLES_PER_SPAN = 64
+SAMPLE_BUDGET = 6000         # points per plot: many edges get fewer samples each
+MAX_LEGEND_PIECES = 4        # more pieces: their alphas are labelled on the alpha plot
+MAX_ALPHA_LABELS = 12
+MIN_LABELLED_PIECE = 0.1     # fraction of the arc length a piece needs for its alpha label
+MAX_NAMED_REPORTS = 8
+
+
+def painted_colours(report, sample):
+    """RGB rows for `report.sample()` points in paper 000's scheme."""
+    trend = np.array([TREND_SIGN[p.trend] for p in report.pieces])[sample["piece"]]
+    return aesthetic_colours(sample["alpha"], trend)
+
+
+def feature_points(report):
+    """{kind: [(s, curvature)]} of the report's extrema, inflections and jumps (both sides)."""
+    points = {kind: [] for kind in FEATURE_LABELS}
+    for e in report.extrema:
+        points[e.kind].append((e.s, e.curvature))
+    for u in report.inflections:
+        points["inflection"].append((float(report.arc_length(u)), 0.0))
+    for d in report.discontinuities:
+        points["discontinuity"] += [(d.s, d.curvature_before), (d.s, d.curvature_after)]
+    return points
+
+
+def draw_analysis(figure, reports, unit="mm"):
+    """Draw curvature against arc length, the LCG per piece with its fitted line, and
+    pointwise alpha against arc length into `figure` (cleared first).
+
+    reports: a CurvatureReport or a list of them.  A figure wider than 1.6 times its height
+    gets the three plots side by side, otherwise one above the other.
+    """
+    if isinstance(reports, CurvatureReport):
+        reports = [reports]
+    figure.clear()
+    shape = (1, 3) if side_by_side(figure) else (3, 1)
+    kappa_axes, lcg_axes, alpha_axes = figure.subplots(*shape).ravel()
+    spans = sum(report.field.spans for report in reports)
+    per_span = int(np.clip(SAMPLE_BUDGET / max(spans, 1), 8, SAMPLES_PER_SPAN))
+    samples = [report.sample(per_span) for report in reports]
+    colours = [painted_colours(r, s) for r, s in zip(reports, samples)]
+    _draw_curvature(kappa_axes, reports, samples, colours, unit)
+    _draw_lcg(lcg_axes, reports, samples, unit)
+    _draw_alpha(alpha_axes, reports, samples, colours, unit)
+    return kappa_axes, lcg_axes, alpha_axes
+
+
+def side_by_side(figure):
+    """Whether draw_analysis puts the plots side by side in `figure` (else stacks them)."""
+    width, height = figure.get_size_inches()
+    return width > 1.6 * height
+
+
+def save_analysis_png(path, reports, size=(15, 4.6), dpi=110, unit="mm"):
+    """Write draw_analysis's plots to a PNG file, headless (Agg canvas, no pyplot, no Qt)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    figure = Figure(figsize=size, dpi=dpi, constrained_layout=True)
+    FigureCanvasAgg(figure)
+    draw_analysis(figure, reports, unit)
+    figure.savefig(path)
+    return path
+
+
+# -- painted lines ----------------------------------------------------------------------------
+def _segments(x, y, piece, colours):
+    """Segments between consecutive samples of one piece (none across a feature, so colours
+    jump there as they do on the curve), each with its mean colour."""
+    keep = (piece[:-1] == piece[1:]) & np.isfinite(y[:-1]) & np.isfinite(y[1:])
+    segments = np.stack([np.column_stack([x[:-1], y[:-1]]),
+                         np.column_stack([x[1:], y[1:]])], axis=1)
+    return segments[keep], ((colours[:-1] + colours[1:]) / 2)[keep]
+
+
+def _add_painted(axes, parts):
+    """parts: [(segments, colours)].  Two collections: a dark outline and the colours."""
+    if not parts:
+        return
+    segments = np.concatenate([p[0] for p in parts])
+    colours = np.concatenate([p[1] for p in parts])
+    axes.add_collection(LineCollection(segments, colors=OUTLINE, linewidths=4.2, zorder=2))
+    axes.add_collection(LineCollection(segments, colors=colours, linewidths=2.6, zorder=3))
+
+
+def _add_dashed(axes, segments, label=None):
+    if segments:
+        axes.add_collection(LineCollection(segments, colors="black", linewidths=1.0,
+                                           linestyles="--", zorder=4, label=label))
+
+
+# -- the three plots ---------------------------------------------------------------------------
+def _draw_curvature(axes, reports, samples, colours, unit):
+    axes.axhline(0.0, color="0.6", linewidth=0.8, zorder=1)
+    _add_painted(axes, [_segments(s["s"], s["curvature"], s["piece"], c)
+                        for s, c in zip(samples, colours)])
+    jumps = [[(d.s, d.curvature_before), (d.s, d.curvature_after)]
+             for r in reports for d in r.discontinuities]
+    if jumps:
+        axes.add_collection(LineCollection(jumps, colors=[FEATURE_COLOURS["discontinuity"]],
+                                           linewidths=1.2, linestyles=":", zorder=3))
+    marks = {kind: [] for kind in FEATURE_LABELS}
+    for report in reports:
+        for kind, points in feature_points(report).items():
+            marks[kind] += points
+    for kind, points in marks.items():
+        if points:
+            s, kappa = np.array(points).T
+            axes.plot(s, kappa, linestyle="none", marker=FEATURE_MARKERS[kind], markersize=7,
+                      color=FEATURE_COLOURS[kind], markeredgecolor="white", zorder=5,
+                      label=FEATURE_LABELS[kind])
+    if 1 < len(reports) <= MAX_NAMED_REPORTS:
+        for report, sample in zip(reports, samples):
+            axes.annotate(report.name, (sample["s"][-1], sample["curvature"][-1]),
+                          fontsize=7, xytext=(3, 0), textcoords="offset points")
+    axes.autoscale_view()
+    axes.set_xlabel(f"arc length s [{unit}]")
+    axes.set_ylabel(f"curvature κ [1/{unit}]")
+    planar = all(r.planar for r in reports)
+    axes.set_title("Curvature" + (" (signed)" if planar else " (unsigned)"), fontsize=10)
+    if any(marks.values()):
+        axes.legend(fontsize=7, loc="best")
+    axes.grid(True, linewidth=0.4, alpha=0.5)
+
+
+def _lcg_window(report, sample, index):
+    """LCG points of piece `index` away from the features at its ends, where the LCG runs
+    off to infinity (EXTREMUM_MARGIN of the piece's length, as the report's fit)."""
+    piece = report.pieces[index]
+    margin = EXTREMUM_MARGIN * (piece.s1 - piece.s0)
+    lo = piece.s0 + (margin if index > 0 else 0.0)
+    hi = piece.s1 - (margin if index < len(report.pieces) - 1 else 0.0)
+    s = sample["s"]
+    on = (sample["piece"] == index) & (s >= lo) & (s <= hi)
+    x, y = sample["lcg_x"][on], sample["lcg_y"][on]
+    finite = np.isfinite(x) & np.isfinite(y)
+    return x[finite], y[finite]
+
+
+def _draw_lcg(axes, reports, samples, unit):
+    painted, fitted, legend = [], [], []
+    for report, sample in zip(reports, samples):
+        for index, piece in enumerate(report.pieces):
+            x, y = _lcg_window(report, sample, index)
+            if piece.trend == "constant" or len(x) < 2:
+                continue
+            colour = aesthetic_colours(piece.lcg_slope, TREND_SIGN[piece.trend])
+            painted.append(_segments(x, y, np.zeros(len(x)), np.repeat(colour, len(x), 0)))
+            if np.isfinite(piece.lcg_slope):
+                ends = np.array([x.min(), x.max()])
+                fitted.append(np.column_stack([ends, piece.lcg_slope * ends
+                                               + piece.lcg_intercept]))
+                name = f"{report.name} " if len(reports) > 1 else ""
+                legend.append((colour[0], f"{name}s {piece.s0:.4g}–{piece.s1:.4g}: "
+                                          f"α = {piece.lcg_slope:.3g}"))
+    _add_painted(axes, painted)
+    _add_dashed(axes, fitted)
+    if painted:
+        points = np.concatenate([p[0].reshape(-1, 2) for p in painted])
+        axes.set_xlim(*_padded(points[:, 0]))
+        axes.set_ylim(*_padded(points[:, 1]))
+    else:
+        axes.text(0.5, 0.5, "no LCG: curvature constant or zero", ha="center",
+                  va="center", transform=axes.transAxes, fontsize=9, color="0.4")
+    axes.set_xlabel(f"log ρ   (ρ in {unit})")
+    axes.set_ylabel(f"log(ρ |ds/dρ|)   ({unit})")
+    axes.set_title("Logarithmic curvature graph (dashed: fitted line, slope α)", fontsize=10)
+    if 0 < len(legend) <= MAX_LEGEND_PIECES:
+        handles = [axes.plot([], [], color=c, linewidth=2.6)[0] for c, _ in legend]
+        axes.legend(handles, [text for _, text in legend], fontsize=7, loc="best",
+                    title="piece: fitted α", title_fontsize=7)
+    axes.grid(True, linewidth=0.4, alpha=0.5)
+
+
+def _padded(values, pad=0.08):
+    lo, hi = float(values.min()), float(values.max())
+    margin = pad * (hi - lo) if hi > lo else max(1.0, abs(lo)) * 0.1
+    return lo - margin, hi + margin
+
+
+def _alpha_limits(samples, reports):
+    alphas = np.concatenate([s["alpha"] for s in samples])
+    slopes = np.array([p.lcg_slope for r in reports for p in r.pieces], dtype=float)
+    inside = np.concatenate([alphas, slopes])
+    inside = inside[np.isfinite(inside)]
+    lo, hi = ((np.quantile(inside, 0.05), np.quantile(inside, 0.95)) if inside.size
+              else (-1.0, 2.0))
+    lo, hi = max(min(lo, -1.0), ALPHA_VIEW[0]), min(max(hi, 1.0), ALPHA_VIEW[1])
+    return lo - 0.5, hi + 0.5
+
+
+def _draw_alpha(axes, reports, samples, colours, unit):
+    lo, hi = _alpha_limits(samples, reports)
+    references = {a: name for a, name in REFERENCE_ALPHAS.items() if lo < a < hi}
+    for alpha in references:
+        axes.axhline(alpha, color="0.55", linewidth=0.8, linestyle=":", zorder=1)
+    named = axes.secondary_yaxis("right")
+    named.set_yticks(list(references))
+    named.set_yticklabels(list(references.values()), fontsize=7, color="0.35")
+    # Clipped just outside the view, so the lines still leave it at their true slopes.
+    _add_painted(axes, [_segments(s["s"], np.clip(s["alpha"], lo - 1.0, hi + 1.0),
+                                  s["piece"], c) for s, c in zip(samples, colours)])
+    pieces = [(r, p) for r in reports for p in r.pieces if np.isfinite(p.lcg_slope)]
+    _add_dashed(axes, [[(p.s0, p.lcg_slope), (p.s1, p.lcg_slope)] for _, p in pieces],
+                label="fitted LCG slope")
+    labelled = [p for r, p in pieces if p.s1 - p.s0 >= MIN_LABELLED_PIECE * r.length
+                and lo < p.lcg_slope < hi]
+    if len(labelled) <= MAX_ALPHA_LABELS:
+        for p in labelled:
+            axes.annotate(f"{p.lcg_slope:.2f}", ((p.s0 + p.s1) / 2, p.lcg_slope),
+                          xytext=(0, 3), textcoords="offset points", ha="center",
+                          fontsize=7, zorder=6)
+    axes.autoscale_view(scaley=False)
+    axes.set_ylim(lo, hi)
+    axes.set_xlabel(f"arc length s [{unit}]")
+    axes.set_ylabel("α")
+    axes.set_title("Pointwise LCG slope α (±∞ at extrema)", fontsize=10)
+    if pieces:
+        axes.legend(fontsize=7, loc="lower right")
+    axes.grid(True, linewidth=0.4, alpha=0.5)

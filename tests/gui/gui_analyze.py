@@ -1,0 +1,303 @@
+"""The Analyze / Clear commands in FreeCAD's real GUI.  Run inside FreeCAD, not by pytest:
+
+    xvfb-run -a -s "-screen 0 1600x1000x24" freecad tests/gui/gui_analyze.py
+
+(as root with QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox).  The workbench must be in FreeCAD's
+Mod folder (`make install`, or test_gui.py's temporary one).  Writes a JSON result (path in
+$FA_GUI_RESULT, default test-output/gui-analyze.json), a screenshot to docs/ and test-output/,
+and ends FreeCAD with os._exit(0 if every check passed else 1).
+"""
+import json
+import os
+import sys
+import time
+import traceback
+
+import FreeCAD
+import FreeCADGui
+import Part
+from pivy import coin
+from PySide import QtCore, QtGui
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+OUTPUT = os.path.join(REPO, "test-output")
+RESULT = os.environ.get("FA_GUI_RESULT", os.path.join(OUTPUT, "gui-analyze.json"))
+SCREENSHOTS = (os.path.join(REPO, "docs", "screenshot-analyze.png"),
+               os.path.join(OUTPUT, "screenshot-analyze.png"))
+ANALYZE, CLEAR = "Aesthetic_AnalyzeCurvature", "Aesthetic_ClearAnalysis"
+ON_CURVE_RTOL = 1e-6   # of the edge's size: Coin stores float32 coordinates
+checks = {}
+
+
+def check(name, ok, detail=""):
+    checks[name] = {"ok": bool(ok), "detail": str(detail)}
+    FreeCAD.Console.PrintMessage(f"GUI check {'ok  ' if ok else 'FAIL'} {name}: {detail}\n")
+
+
+def settle(seconds=0.3):
+    """Let Qt deliver what is queued (repaints, Report view messages, dock layout)."""
+    end = time.time() + seconds
+    while time.time() < end:
+        QtGui.QApplication.processEvents()
+        time.sleep(0.01)
+
+
+def window():
+    return FreeCADGui.getMainWindow()
+
+
+def report_text():
+    dock = window().findChild(QtGui.QDockWidget, "Report view")
+    return dock.widget().toPlainText() if dock is not None else ""
+
+
+def status_text():
+    return window().statusBar().currentMessage()
+
+
+def overlay_node():
+    scene = FreeCADGui.ActiveDocument.ActiveView.getSceneGraph()
+    for index in range(scene.getNumChildren()):
+        if scene.getChild(index).getName() == "AestheticAnalysis":
+            return scene.getChild(index)
+    return None
+
+
+def children(node):
+    return [node.getChild(i) for i in range(node.getNumChildren())]
+
+
+def named(node, name):
+    return [c for c in children(node) if c.getName() == name]
+
+
+def marker_positions(group):
+    """Translations of the marker separators in a feature group of the overlay."""
+    return [tuple(c.getChild(0).translation.getValue()) for c in children(group)
+            if isinstance(c, coin.SoSeparator)]
+
+
+def on_edge(edge, point):
+    tolerance = ON_CURVE_RTOL * edge.BoundBox.DiagonalLength
+    return edge.distToShape(Part.Vertex(FreeCAD.Vector(*point)))[0] < tolerance
+
+
+def wavy_bspline():
+    """A planar B-spline interpolating points that swing up and down: curvature maxima,
+    minima and inflections, each piece long enough to read in the plots."""
+    points = [(0, 0), (15, 8), (32, 4), (45, -6), (62, -1), (80, 10), (95, 6)]
+    curve = Part.BSplineCurve()
+    curve.interpolate([FreeCAD.Vector(x, y, 0) for x, y in points])
+    return curve
+
+
+def select(document, obj, sub=""):
+    FreeCADGui.Selection.clearSelection()
+    if sub:
+        FreeCADGui.Selection.addSelection(document.Name, obj.Name, sub)
+    else:
+        FreeCADGui.Selection.addSelection(document.Name, obj.Name)
+    settle(0.1)
+
+
+def screenshot(paths):
+    """The main window with the 3D view and the panel.  Under Xvfb the GL widget does not
+    come out of QWidget.grab, so the view is rendered off screen and painted into place."""
+    settle(0.5)
+    os.makedirs(OUTPUT, exist_ok=True)
+    view = FreeCADGui.ActiveDocument.ActiveView
+    gl = [w for w in window().findChildren(QtGui.QWidget)
+          if w.metaObject().className() == "QOpenGLWidget" and w.isVisible()]
+    image = window().grab().toImage()
+    if gl:
+        ratio = image.devicePixelRatio()     # Qt scales logical pixels to the screen's DPI
+        size = gl[0].size() * ratio
+        rendered = os.path.join(OUTPUT, "view-render.png")
+        view.saveImage(rendered, size.width(), size.height(), "Current")
+        picture = QtGui.QImage(rendered)
+        picture.setDevicePixelRatio(ratio)
+        painter = QtGui.QPainter(image)
+        painter.drawImage(gl[0].mapTo(window(), QtCore.QPoint(0, 0)), picture)
+        painter.end()
+        os.remove(rendered)
+    for path in paths:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        image.save(path)
+    return image.size()
+
+
+def frame_from_top(view, box, margin=1.15):
+    """Top view with the box filling the view's width or height (ViewFit fits a sphere, which
+    leaves a long flat curve small)."""
+    view.viewTop()
+    FreeCADGui.SendMsgToActiveView("ViewFit")
+    settle(0.2)
+    camera = view.getCameraNode()
+    width, height = view.getSize()
+    if hasattr(camera, "height"):          # orthographic, FreeCAD's default
+        camera.height.setValue(margin * max(box.YLength, box.XLength * height / width))
+
+
+def close_start_page():
+    area = window().findChild(QtGui.QMdiArea)
+    for sub in area.subWindowList() if area else []:
+        if "Start" in sub.windowTitle():
+            sub.close()
+
+
+def run():
+    import freecad_aesthetic as fa
+    window().resize(QtGui.QApplication.primaryScreen().availableGeometry().size())
+    workbenches = FreeCADGui.listWorkbenches()
+    check("workbench registered", "AestheticWorkbench" in workbenches,
+          f"Mod folder {FreeCAD.getUserAppDataDir()}Mod")
+    FreeCADGui.activateWorkbench("AestheticWorkbench")
+    settle()
+    check("workbench active", FreeCADGui.activeWorkbench().name() == "AestheticWorkbench",
+          FreeCADGui.activeWorkbench().name())
+    wb = FreeCADGui.getWorkbench("AestheticWorkbench")
+    check("workbench menu text and class", wb.MenuText == "Aesthetic Curves"
+          and wb.GetClassName() == "Gui::PythonWorkbench", wb.MenuText)
+    check("workbench icon exists", os.path.isfile(wb.Icon), wb.Icon)
+    toolbar = wb.getToolbarItems()
+    check("toolbar has both commands",
+          any({ANALYZE, CLEAR} <= set(items) for items in toolbar.values()), toolbar)
+    check("commands registered", {ANALYZE, CLEAR} <= set(FreeCADGui.listCommands()))
+    close_start_page()
+
+    document = FreeCAD.newDocument("AestheticGui")
+    wavy = document.addObject("Part::Feature", "Wavy")
+    wavy.Shape = wavy_bspline().toShape()
+    # A placement off the origin: the overlay must follow the shape, not the curve's local frame.
+    wavy.Placement = FreeCAD.Placement(FreeCAD.Vector(5, 10, 0), FreeCAD.Rotation(0, 0, 0))
+    box = document.addObject("Part::Box", "Box")
+    box.Placement.Base = FreeCAD.Vector(0, -40, 0)
+    document.recompute()
+    FreeCADGui.SendMsgToActiveView("ViewFit")
+    settle()
+
+    # Nothing selected: the command is greyed out, and run anyway it only talks.
+    FreeCADGui.Selection.clearSelection()
+    settle(0.1)
+    check("analyze inactive without a selection", not FreeCADGui.Command.get(ANALYZE).isActive())
+    from freecad_aesthetic.gui import commands
+    reports = commands.analyze_selection()
+    check("nothing selected: a message, no analysis", reports == [] and "nothing selected"
+          in status_text(), status_text())
+
+    # A face: a message in the status bar and Report view, no traceback, no overlay.
+    select(document, box, "Face1")
+    before = report_text()
+    FreeCADGui.runCommand(ANALYZE)
+    settle()
+    news = report_text()[len(before):]
+    check("face: a message", "not an edge" in status_text() and "not an edge" in news,
+          status_text())
+    check("face: no traceback", "Traceback" not in news, news[-300:])
+    check("face: no overlay", overlay_node() is None)
+
+    # A whole object from the tree: all its edges, straight lines included.
+    select(document, box)
+    FreeCADGui.runCommand(ANALYZE)
+    settle()
+    node = overlay_node()
+    curves = named(node, "curve") if node else []
+    check("box: one painted curve per edge", len(curves) == len(box.Shape.Edges),
+          f"{len(curves)} curves for {len(box.Shape.Edges)} edges")
+    check("box: straight edges have no markers", node is not None and all(
+        not marker_positions(named(node, kind)[0])
+        for kind in ("max", "min", "inflection", "discontinuity")))
+    document.removeObject(box.Name)
+    document.recompute()
+
+    # The wavy B-spline's Edge1, picked as in the 3D view.
+    select(document, wavy, "Edge1")
+    check("analyze active with an edge selected", FreeCADGui.Command.get(ANALYZE).isActive())
+    before = report_text()
+    FreeCADGui.runCommand(ANALYZE)
+    FreeCADGui.SendMsgToActiveView("ViewFit")
+    settle()
+    edge = wavy.Shape.Edge1
+    expected = fa.analyze(edge)
+    node = overlay_node()
+    check("overlay in the scene graph", node is not None)
+    counts = {kind: len(marker_positions(named(node, kind)[0])) for kind in
+              ("max", "min", "inflection", "discontinuity")} if node else {}
+    wanted = {"max": sum(e.kind == "max" for e in expected.extrema),
+              "min": sum(e.kind == "min" for e in expected.extrema),
+              "inflection": len(expected.inflections),
+              "discontinuity": len(expected.discontinuities)}
+    check("marker count = extrema + inflections of fa.analyze",
+          counts == wanted and sum(wanted.values()) >= 5, f"{counts} vs {wanted}")
+    markers = [p for kind in wanted for p in (marker_positions(named(node, kind)[0])
+                                              if node else [])]
+    check("markers lie on the placed edge", markers and all(on_edge(edge, p) for p in markers),
+          f"{len(markers)} markers")
+    curve = named(node, "curve")[0] if node else None
+    if curve is not None:
+        coordinates = [c for c in children(curve) if isinstance(c, coin.SoCoordinate3)][0]
+        vertices = [tuple(v.getValue()) for v in coordinates.point.getValues()]
+        lines = [c for c in children(named(curve, "paint")[0]) if isinstance(c, coin.SoLineSet)][0]
+        check("painted curve lies on the placed edge",
+              len(vertices) > 100 and all(on_edge(edge, p) for p in vertices[::7]),
+              f"{len(vertices)} vertices")
+        check("painted curve: one polyline per monotone piece",
+              lines.numVertices.getNum() == len(expected.pieces),
+              f"{lines.numVertices.getNum()} lines, {len(expected.pieces)} pieces")
+    else:
+        check("painted curve present", False)
+
+    panel = window().findChild(QtGui.QDockWidget, "AestheticAnalysisPanel")
+    check("plot panel visible", panel is not None and panel.isVisible())
+    check("no modal dialog", QtGui.QApplication.activeModalWidget() is None)
+    check("plot panel has the three plots", panel is not None and len(panel.figure.axes) >= 3,
+          len(panel.figure.axes) if panel else None)
+    check("plot panel shows the summary", panel is not None
+          and "Wavy.Edge1" in panel.summary.toPlainText())
+    news = report_text()[len(before):]
+    check("summary in the Report view", "Curvature analysis: Wavy.Edge1" in news
+          and "inflection at u" in news, news[:200])
+    check("status bar reports the analysis", "1 edge(s)" in status_text(), status_text())
+
+    FreeCADGui.Selection.clearSelection()
+    frame_from_top(FreeCADGui.ActiveDocument.ActiveView, wavy.Shape.BoundBox)
+    size = screenshot(SCREENSHOTS)
+    check("screenshot saved", all(os.path.getsize(p) > 50000 for p in SCREENSHOTS), size)
+
+    # Docked at a side, the panel stacks its plots.
+    window().addDockWidget(QtCore.Qt.RightDockWidgetArea, panel)
+    window().resizeDocks([panel], [560], QtCore.Qt.Horizontal)
+    settle(0.5)
+    tops = [a.get_position().y0 for a in panel.figure.axes[:3]]
+    check("panel at the side stacks the plots", panel.splitter.orientation() == QtCore.Qt.Vertical
+          and tops == sorted(tops, reverse=True) and tops[0] > tops[-1],
+          f"axes tops {tops}, canvas {panel.canvas.size()}")
+
+    # Clear, and the second analysis reused the one panel.
+    check("clear active with an overlay", FreeCADGui.Command.get(CLEAR).isActive())
+    FreeCADGui.runCommand(CLEAR)
+    settle()
+    check("clear removed the overlay", overlay_node() is None)
+    check("clear inactive afterwards", not FreeCADGui.Command.get(CLEAR).isActive())
+    check("one panel reused", len([d for d in window().findChildren(QtGui.QDockWidget)
+                                   if d.objectName() == "AestheticAnalysisPanel"]) == 1)
+
+
+def main():
+    error = None
+    try:
+        run()
+    except Exception:
+        error = traceback.format_exc()
+        FreeCAD.Console.PrintError(error)
+    ok = error is None and bool(checks) and all(c["ok"] for c in checks.values())
+    os.makedirs(os.path.dirname(RESULT), exist_ok=True)
+    with open(RESULT, "w") as out:
+        json.dump({"ok": ok, "error": error, "checks": checks}, out, indent=1)
+    sys.stdout.flush()
+    os._exit(0 if ok else 1)
+
+
+# Run from the event loop, once FreeCAD has finished starting (it runs this file while
+# starting up, its start-up progress bar still showing).
+QtCore.QTimer.singleShot(0, main)
