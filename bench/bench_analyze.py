@@ -100,13 +100,17 @@ def main():
     print(f"curve: cubic B-spline, {curve.NbKnots - 1} spans, {curve.NbPoles} poles")
     fa.analyze(curve)   # warm-up: imports, first-call caches
     analyze_time, report = best_time(lambda: fa.analyze(curve), args.repeats)
+    # The pieces' LCG statistics are computed on first use of report.pieces.
+    full_time, _ = best_time(lambda: fa.analyze(curve).pieces, args.repeats)
     occ_time, _ = best_time(lambda: occ_loop(curve), args.repeats)
     ratio = analyze_time / occ_time
-    print(f"fa.analyze():                   {analyze_time * 1e3:9.1f} ms  (best of {args.repeats})")
+    print(f"fa.analyze() (exact features):  {analyze_time * 1e3:9.1f} ms  (best of {args.repeats})")
+    print(f"fa.analyze() and its .pieces:   {full_time * 1e3:9.1f} ms  (with every piece's LCG fit)")
     print(f"OCC curvature(u) x {BASELINE_CALLS}:      {occ_time * 1e3:9.1f} ms  (best of "
           f"{args.repeats})")
     print(f"ratio analyze / OCC loop:       {ratio:9.3f}  (target <= 1.0: "
           f"{'met' if ratio <= 1.0 else 'MISSED'})")
+    print(f"ratio with pieces / OCC loop:   {full_time / occ_time:9.3f}")
     at_knot = sum(e.at_knot for e in report.extrema)
     print(f"extrema found: {len(report.extrema)} ({at_knot} kinks at knots), inflections: "
           f"{len(report.inflections)}, pieces: {len(report.pieces)}")

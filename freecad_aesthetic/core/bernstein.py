@@ -104,12 +104,13 @@ def _sign_changes(b):
     return np.sum(signs[1:] * signs[:-1] < 0, axis=0)
 
 
-def roots(b, spans=None, refinements=60):
+def roots(b, spans=None, refinements=30):
     """Real roots of odd multiplicity inside (0, 1) of the polynomial columns b (n+1, m).
 
     Returns (span index, tau) arrays.  Intervals are halved while their coefficients change
-    sign more than once, then the single root of each is found by bisection on de Casteljau
-    values.  Roots at exactly 0 or 1 are left to the caller (they are knots)."""
+    sign more than once, then the single root of each is narrowed by `refinements` bisections
+    on de Casteljau values (to ~1e-9 of its interval: the caller's Newton steps finish it).
+    Roots at exactly 0 or 1 are left to the caller (they are knots)."""
     m = b.shape[1]
     index = np.arange(m) if spans is None else np.asarray(spans)
     coefficients = b[:, index]

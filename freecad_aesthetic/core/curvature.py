@@ -43,7 +43,7 @@ JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local 
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
 STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
                               # direction of the first derivative that does not vanish
-GAUSS_POINTS = 24
+GAUSS_POINTS = 16
 ARC_RTOL = 1e-13              # a sub-interval whose arc length by the half-size rule agrees
                               # this well is resolved by GAUSS_POINTS-point Gauss-Legendre
 ARC_MAX_HALVINGS = 30         # a cusp (speed -> 0) stops the subdivision here
@@ -457,16 +457,17 @@ def _unit(vector):
 def _horner(c, tau, derivatives):
     """[p, p', ...] (derivatives in tau) of power coefficients c (PPoly order) at tau."""
     values = [np.broadcast_to(c[0], np.broadcast_shapes(c[0].shape, tau.shape))]
+    computed = min(derivatives, len(c) - 1)     # the others vanish
     values += [np.zeros(values[0].shape)] * derivatives
     for k in range(1, len(c)):
-        for m in range(derivatives, 0, -1):
+        for m in range(computed, 0, -1):
             values[m] = values[m] * tau + m * values[m - 1]
         values[0] = values[0] * tau + c[k]
     return values
 
 
 def _dot_values(a, b):
-    return np.sum(a * b, axis=-1)
+    return np.einsum("...i,...i->...", a, b)
 
 
 def _cross_values(a, b):

@@ -13,7 +13,9 @@ All functions take a `CurvatureField` and span-space positions v.  The plural fo
 """
 import numpy as np
 
-from .curvature import _gauss_w, _gauss_x
+from .curvature import _gauss_rule, _gauss_w, _gauss_x
+
+DEVIATION_RULE = _gauss_rule(8)   # a relative residual norm needs no more per span
 
 
 def _alpha(field, v, g, g1, h):
@@ -92,7 +94,7 @@ def el_terms(field, v, alpha):
     return _el(*field.local(v), alpha)
 
 
-def _gauss_nodes(field, v0, v1):
+def _gauss_nodes(field, v0, v1, rule=(_gauss_x, _gauss_w)):
     """Gauss-Legendre nodes and weights (in span space) covering each [v0[k], v1[k]] on the
     field's quadrature intervals (spans, or parts of strongly rational spans), and the index
     k of each node's range."""
@@ -106,8 +108,9 @@ def _gauss_nodes(field, v0, v1):
     lo, hi = np.maximum(cuts[j], v0[k]), np.minimum(cuts[j + 1], v1[k])
     keep = hi > lo
     lo, width, k = lo[keep], (hi - lo)[keep, None], k[keep]
-    nodes, weights = lo[:, None] + width * _gauss_x, width * _gauss_w
-    return nodes.ravel(), weights.ravel(), np.repeat(k, len(_gauss_x))
+    x, w = rule
+    nodes, weights = lo[:, None] + width * x, width * w
+    return nodes.ravel(), weights.ravel(), np.repeat(k, len(x))
 
 
 def lac_energy(field, alpha, v0=None, v1=None):
@@ -134,7 +137,7 @@ def lac_deviations(field, alpha, v0, v1):
     """lac_deviation for each range [v0[k], v1[k]] (arrays) with slope alpha[k] (or one
     alpha for all)."""
     ranges = np.size(v0)
-    nodes, weights, k = _gauss_nodes(field, v0, v1)
+    nodes, weights, k = _gauss_nodes(field, v0, v1, DEVIATION_RULE)
     kappa, g, g1, h, speed = field.local(nodes)
     a, b = _el(kappa, g, g1, h, speed, np.broadcast_to(alpha, (ranges,))[k])
     ok = np.isfinite(a) & np.isfinite(b)

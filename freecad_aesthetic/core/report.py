@@ -1,4 +1,5 @@
 """The analysis of one curve: exact features, monotone pieces with their LCG, and a summary."""
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -7,7 +8,7 @@ from . import lcg
 from .curvature import CurvatureField
 from .nurbs import NurbsCurve
 
-PIECE_SAMPLES = 96        # LCG samples per piece (and at least this many per span in it / 4)
+PIECE_SAMPLES = 48        # LCG samples per piece (and at least this many per span in it / 4)
 EXTREMUM_MARGIN = 0.1     # fraction of a piece's arc length left out of its alpha range and LCG
                           # fit next to a curvature extremum, where alpha runs off to infinity
                           # like 1 / (s - s_extremum)^2, and next to an inflection, where
@@ -90,9 +91,15 @@ class CurvatureReport:
                 k = int(v) - 1
                 self.discontinuities.append(Discontinuity(
                     u, float(jumps[0][k]), float(jumps[1][k]), float(jumps[2][k]), s, point))
-        trimmed = np.array([False] + [k != "discontinuity" for k in kinds] + [False])
-        self.pieces = self._pieces(boundaries, np.array(trends), trimmed)
+        self._trends = np.array(trends)
+        self._trimmed = np.array([False] + [k != "discontinuity" for k in kinds] + [False])
         self.is_monotone = not self.extrema and not self.discontinuities
+
+    @functools.cached_property
+    def pieces(self):
+        """The monotone pieces with their LCG statistics, computed on first use: the exact
+        features above do not need them, and a comb or a marker overlay never asks."""
+        return self._pieces(self._boundaries, self._trends, self._trimmed)
 
     # -- helpers -----------------------------------------------------------------------------
     def _locate(self, v):
