@@ -7,9 +7,14 @@ The macro API::
     rep.extrema, rep.inflections, rep.pieces, rep.is_monotone
     rep.curvature(u), rep.alpha(u), rep.summary()
 
+    seg = fa.tcubic_hermite(p0, t0, p1, t1, a=None, c=None)   # G1 Hermite T-cubic segment
+    seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
+    fa.InfeasibleHermite            # raised when no segment exists (a ValueError)
+
 Everything here runs headless; nothing imports the GUI.
 """
 from .core import CurvatureReport, analyze_nurbs
+from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
 
@@ -19,3 +24,16 @@ def analyze(edge, name=None):
     anything with toBSpline / toNurbs).  Parameters in the report are the edge's own."""
     from .fc.adapter import analyze_shape
     return analyze_shape(edge, name)
+
+
+def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
+    """G1 Hermite segment from an affine image of the Tschirnhausen cubic (paper 000): exact,
+    a cubic B-spline with 4 poles, with monotone curvature.
+
+    p0, p1: end points, t0, t1: tangent directions there (FreeCAD vectors or 2- / 3-sequences;
+    a tangent's length is ignored).  a, c: stretch and shear of the family; None for both
+    searches the family for the straightest LCG (smallest spread of alpha), or the alpha
+    closest to `alpha` if given.  Returns a TCubicSegment (.curve: Part.BSplineCurve).
+    Raises ValueError for bad data and InfeasibleHermite when no segment exists."""
+    from .fc.segments import tcubic_hermite as solve
+    return solve(p0, t0, p1, t1, a=a, c=c, alpha=alpha)

@@ -375,8 +375,8 @@ class CurvatureField:
         before = self._local_at(left, np.ones(len(left)), order=2)[0]
         after = self._local_at(right, np.zeros(len(right)), order=2)[0]
         ta, tb = self._end_tangent(left, 1.0), self._end_tangent(right, 0.0)
-        cross = np.cross(ta, tb)
-        sine = np.abs(cross) if cross.ndim == 1 else np.linalg.norm(cross, axis=-1)
+        sine = (np.abs(_cross_values(ta, tb)) if self.planar
+                else np.linalg.norm(np.cross(ta, tb), axis=-1))
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
 

@@ -1,10 +1,70 @@
-"""The Tschirnhausen cubic (T-cubic) of paper 000 and its affine images.
+"""The Tschirnhausen cubic (T-cubic) of paper 000, its affine images, and G1 Hermite segments.
 
-    x = 3 t^2 - 9,  y = -t^3 + 3 t,   mapped by [[a, 0], [c, 1]]:  X = a x,  Y = c x + y.
+    x = 3 t^2 - 9,  y = -t^3 + 3 t,   mapped by [[a, 0], [c, 1]]:  X = a x,  Y = c x + y
 
-Every segment [t0, t1] is an exact polynomial cubic, hence a Bezier curve with 4 poles.
+with stretch a > 0 and shear c.  Every segment [t0, t1] is an exact polynomial cubic, hence a
+Bezier curve with 4 poles.  With Q = (t^2 - 2 c t - 1)^2 + 4 a^2 t^2:
+
+    |r'|^2 = 9 Q,   X'Y'' - Y'X'' = -18 a (t^2 + 1)   (the shear leaves it alone),
+    kappa = -2 a (t^2 + 1) / (3 Q^(3/2))   (negative: the curve always turns clockwise),
+
+so curvature never vanishes (no inflection) and |kappa| has its extrema at the real roots of
+the quintic N = 4 t Q - 3 (t^2 + 1) Q' (sign of d|kappa|/dt); for c = 0 they are eq. (7).
+|r'| is a polynomial (s = t^3 + 3 t) only for a = 1, c = 0.
+
+Turning coordinate.  The tangent direction turns clockwise monotonically, by 2 pi in all, from
+straight down at t = -inf through straight up at t = 0 back to down at t = +inf.  phi(t), the
+clockwise angle from straight down to r'(t), is a bijection R -> (0, 2 pi) with a closed-form
+inverse (`turning`, `at_turning`).  The solver works in phi: the segments of turning tau of a
+monotone range [phi_lo, phi_hi] are [phi0, phi0 + tau] with phi0 in [phi_lo, phi_hi - tau],
+a bounded interval even for an infinite range.
+
+G1 Hermite (paper 000 sec. 3.4, Meek and Walton 1997).  A similarity (rotation, uniform scale,
+translation, and a mirror where the data needs one) of a segment that has no curvature extremum
+inside is put on the data's chord.  The segment's chord triangle has base angles beta0 (start)
+and beta1 = tau - beta0 (end); the data's are theta0, theta1 (hermite.py).  With tau fixed the
+only unknown is phi0, and one equation remains: beta0(phi0) = theta0 for the segment run
+forwards, or beta0(phi0) = theta1 run backwards (P0 at its t1 end).  beta0 is sampled over phi0,
+its sampled local extrema refined, and every sign change bracketed and solved (brentq): all
+solutions, including the pairs that meet at a fold.  For fixed tau the feasible theta0 form
+the interval [min beta0, max beta0] of each range (a continuous image of an interval), which
+gives the region of existence exactly (`angle_intervals`, `region_boundary`, `region_area`).
+By Vogt's theorem the end with the larger |kappa| has the larger base angle, so the segments
+with |kappa| decreasing from P0 fill the half p < 1/2 of the (p, q) plane, and the region is
+symmetric about p = 1/2 (reversal) and the p axis (mirror).
+
+What the numbers say for c = 0 (tests/core/test_tcubic.py): a = 1 gives eq. (8) and a single
+solution (Meek and Walton); the region is the oval of eq. (9) for sqrt(6)/3 <= a <= 2.267
+(area pi (3 a^2 + 4) / (12 a^2)), beyond that it reaches outside; from a = 1.6955 the map from
+segments to (p, q) folds and some data has two solutions; the oval itself stops being convex
+at a = sqrt(8/3) = 1.633 (paper 000 puts all three "near 1.5").  Below sqrt(6)/3 the area
+drops at once (like the square root of sqrt(6)/3 - a), so the largest region is at sqrt(6)/3.
+With c != 0 one monotone range turns by more than pi and its region is unbounded.
+
+Choice among solutions (the documented rule): the smallest spread of pointwise alpha along the
+segment (max - min, the straightest LCG), or, with a target alpha, the smallest largest
+deviation max |alpha - target|.  The automatic mode (a not given) applies the same measure over
+the family: a quick look on a grid over a (0.1 .. 10, geometric) and c (0 .. 4, unless given),
+then a Nelder-Mead refinement in (log a, c) from the best grid point.  The shear's sign does
+not matter: (a, -c) is the mirror image of (a, c) run backwards, so both give the same
+segments, and the search keeps c >= 0.
 """
+import math
+from dataclasses import dataclass
+
 import numpy as np
+from scipy.optimize import brentq, minimize, minimize_scalar
+
+from .hermite import InfeasibleHermite, hermite_data, triangle_angles, triangle_point
+
+A_CRITICAL = math.sqrt(6) / 3     # eq. (7): below it, c = 0 has three extrema instead of one
+SAMPLES = 48                      # start-angle samples per monotone range in the solver
+ALPHA_SAMPLES = 33                # pointwise alpha samples per segment (its range)
+OPEN_END = 1e-9                   # turning angle kept clear of t = -+inf (a limit, not a point)
+A_SEARCH = np.geomspace(0.1, 10.0, 25)
+C_SEARCH = np.array([0.0, 0.125, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0])
+SAME_SEGMENT = 1e-8               # poles this close (relative to the chord) are one solution
+_GAUSS16 = np.polynomial.legendre.leggauss(16)
 
 
 def power_coefficients(t0, t1):
@@ -26,3 +86,534 @@ def bezier_poles(t0, t1, a=1.0, c=0.0):
     x, y = power_coefficients(t0, t1)
     bx, by = _POWER_TO_BEZIER @ x, _POWER_TO_BEZIER @ y
     return np.column_stack([a * bx, c * bx + by])
+
+
+# -- the curve and its curvature ----------------------------------------------------------------
+def point(t, a=1.0, c=0.0):
+    """(X, Y) at t, shape t.shape + (2,)."""
+    t = np.asarray(t, dtype=float)
+    x, y = 3 * t ** 2 - 9, -t ** 3 + 3 * t
+    return np.stack([a * x, c * x + y], axis=-1)
+
+
+def derivatives(t, a=1.0, c=0.0):
+    """(r', r'', r''') at t, each of shape t.shape + (2,)."""
+    t = np.asarray(t, dtype=float)
+    dx, ddx, dddx = 6 * t, 6 + 0 * t, 0 * t
+    dy, ddy, dddy = 3 - 3 * t ** 2, -6 * t, -6 + 0 * t
+    return tuple(np.stack([a * u, c * u + v], axis=-1)
+                 for u, v in ((dx, dy), (ddx, ddy), (dddx, dddy)))
+
+
+def _q(t, a, c):
+    """Q = |r'|^2 / 9 and its first two t-derivatives (a sum of squares: no cancellation)."""
+    u, du = t * t - 2 * c * t - 1, 2 * t - 2 * c
+    return (u * u + 4 * a * a * t * t, 2 * u * du + 8 * a * a * t, 2 * du * du + 4 * u + 8 * a * a)
+
+
+def speed(t, a=1.0, c=0.0):
+    """ds/dt = 3 sqrt(Q)."""
+    return 3 * np.sqrt(_q(np.asarray(t, dtype=float), a, c)[0])
+
+
+def curvature(t, a=1.0, c=0.0):
+    """Signed curvature (negative: the curve turns clockwise)."""
+    t = np.asarray(t, dtype=float)
+    return -2 * a * (t * t + 1) / (3 * _q(t, a, c)[0] ** 1.5)
+
+
+def _log_derivatives(t, a, c):
+    """g = d log|kappa| / dt, g' and h = d log(ds/dt) / dt."""
+    q, q1, q2 = _q(t, a, c)
+    w = t * t + 1
+    g = 2 * t / w - 1.5 * q1 / q
+    g1 = 2 * (1 - t * t) / w ** 2 - 1.5 * (q2 * q - q1 * q1) / q ** 2
+    return g, g1, 0.5 * q1 / q
+
+
+def alpha(t, a=1.0, c=0.0):
+    """Pointwise LCG slope alpha = (g' - g h) / g^2 (infinite at a curvature extremum);
+    3/4 - 1 / (4 t^2) for the T-cubic itself, 3/4 in the limit t -> +-inf for every (a, c)."""
+    g, g1, h = _log_derivatives(np.asarray(t, dtype=float), a, c)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (g1 - g * h) / g ** 2
+
+
+def curvature_trend(t, a=1.0, c=0.0):
+    """Sign of d|kappa|/dt: +1 where |kappa| increases with t, -1 where it decreases."""
+    return np.sign(_log_derivatives(np.asarray(t, dtype=float), a, c)[0])
+
+
+def curvature_map(t, a, c):
+    """(alpha, trend) over any broadcast of t, a and c: the maps of paper 000's figs. 3, 6, 7
+    (t down, a across: curvature_map(t[:, None], a[None, :], c)) and 8 (c across)."""
+    return alpha(t, a, c), curvature_trend(t, a, c)
+
+
+def arc_length(t0, t1, a=1.0, c=0.0, tol=1e-13):
+    """Arc length from t0 to t1: (t^3 + 3 t) between them for a = 1, c = 0, else composite
+    16-point Gauss-Legendre on panels halved until two levels agree to tol (relative)."""
+    if a == 1 and c == 0:
+        return (t1 ** 3 + 3 * t1) - (t0 ** 3 + 3 * t0)
+
+    def panel_sums(lo, hi):
+        half = 0.5 * (hi - lo)
+        t = 0.5 * (lo + hi)[:, None] + half[:, None] * _GAUSS16[0]
+        return half * (speed(t, a, c) @ _GAUSS16[1])
+    # |r'| comes closest to zero where t^2 - 2 c t - 1 = 0: start with panels ending there.
+    lo, hi = sorted((t0, t1))
+    cuts = [x for x in (c - math.hypot(c, 1), c + math.hypot(c, 1)) if lo < x < hi]
+    edges = np.array([lo, *cuts, hi])
+    lo, hi = edges[:-1], edges[1:]
+    total, whole = 0.0, panel_sums(lo, hi)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        left, right = panel_sums(lo, mid), panel_sums(mid, hi)
+        done = np.abs(left + right - whole) <= tol * np.abs(left + right)
+        total += np.sum((left + right)[done])
+        lo, hi = np.concatenate([lo[~done], mid[~done]]), np.concatenate([mid[~done], hi[~done]])
+        whole = np.concatenate([left[~done], right[~done]])
+        if not whole.size:
+            break
+    return math.copysign(total + np.sum(whole), t1 - t0)
+
+
+# -- curvature extrema and monotone ranges -------------------------------------------------------
+def extremum_polynomial(a, c):
+    """Ascending coefficients of N(t) = 4 t Q - 3 (t^2 + 1) Q' (a quintic, leading -8): its
+    sign is that of d|kappa|/dt, its simple real roots the curvature extrema."""
+    P = np.polynomial.polynomial
+    q = [1.0, 4 * c, 4 * c * c + 4 * a * a - 2, -4 * c, 1.0]
+    return P.polysub(P.polymul([0, 4], q), P.polymul([3, 0, 3], P.polyder(q)))
+
+
+def curvature_extrema(a=1.0, c=0.0):
+    """(t, kind) of every curvature extremum, kind 'max' or 'min' of |kappa|, sorted by t.
+
+    c = 0: eq. (7), t = 0 and, for a < sqrt(6)/3, t = +-sqrt((-(a^2+1) + sqrt(a^4-10a^2+9))/2)
+    (evaluated in the cancellation-free form 2 (2 - 3a^2) / ((a^2+1) + sqrt(...))).
+    Otherwise the simple real roots of the quintic N (1, 3 or 5 of them), polished by
+    Newton's method."""
+    _check_family(a, c)
+    if c == 0:
+        if a >= A_CRITICAL:
+            return [(0.0, "max")]
+        pair = math.sqrt(2 * (2 - 3 * a * a) / ((a * a + 1) + math.sqrt(a ** 4 - 10 * a * a + 9)))
+        return [(-pair, "max"), (0.0, "min"), (pair, "max")]
+    P = np.polynomial.polynomial
+    n = extremum_polynomial(a, c)
+    dn = P.polyder(n)
+    roots = []
+    for root in np.roots(n[::-1]):
+        if abs(root.imag) > 1e-7 * (1 + abs(root)):
+            continue
+        t = root.real
+        for _ in range(3):   # Newton, while it helps
+            slope = P.polyval(t, dn)
+            step = P.polyval(t, n) / slope if slope else 0.0
+            if not abs(P.polyval(t - step, n)) < abs(P.polyval(t, n)):
+                break
+            t -= step
+        roots.append(float(t))
+    simple = []
+    for t in sorted(roots):   # a (near-)double root is a flat point of |kappa|: drop the pair
+        if simple and abs(t - simple[-1]) <= 1e-9 * (1 + abs(t)):
+            simple.pop()
+        else:
+            simple.append(t)
+    # N -> -inf as t -> +inf: the last extremum is a maximum, and the kinds alternate.
+    return [(t, "max" if (len(simple) - 1 - i) % 2 == 0 else "min") for i, t in enumerate(simple)]
+
+
+@dataclass(frozen=True)
+class MonotoneRange:
+    """A parameter range between consecutive curvature extrema (or +-inf)."""
+    t_lo: float
+    t_hi: float
+    phi_lo: float    # turning coordinate of its ends (0 and 2 pi at -inf and +inf)
+    phi_hi: float
+    trend: str       # 'increasing' | 'decreasing': |kappa| along increasing t
+
+
+def monotone_ranges(a=1.0, c=0.0):
+    """The monotone ranges of the whole curve, in order of t."""
+    extrema = curvature_extrema(a, c)
+    ends = [-math.inf, *(t for t, _ in extrema), math.inf]
+    trends = ["increasing" if kind == "max" else "decreasing" for _, kind in extrema]
+    trends.append("decreasing" if extrema[-1][1] == "max" else "increasing")
+    phis = turning(np.array(ends), a, c)
+    return [MonotoneRange(ends[i], ends[i + 1], float(phis[i]), float(phis[i + 1]), trends[i])
+            for i in range(len(ends) - 1)]
+
+
+def turning(t, a=1.0, c=0.0):
+    """phi(t): clockwise angle from straight down to the tangent r'(t), in [0, 2 pi]."""
+    t = np.asarray(t, dtype=float)
+    with np.errstate(invalid="ignore"):
+        phi = np.mod(-0.5 * np.pi - np.arctan2(2 * c * t - t * t + 1, 2 * a * t), 2 * np.pi)
+    return np.where(t == -np.inf, 0.0, np.where(t == np.inf, 2 * np.pi, phi))
+
+
+def at_turning(phi, a=1.0, c=0.0):
+    """t(phi), the inverse of `turning`: the root of sin(phi) t^2 + 2 B t - sin(phi) = 0
+    (B = a cos(phi) - c sin(phi)) whose tangent points the right way, in the form without
+    cancellation for either sign of B."""
+    phi = np.asarray(phi, dtype=float)
+    s = np.sin(phi)
+    b = a * np.cos(phi) - c * s
+    d = np.hypot(b, s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(b >= 0, -(b + d) / s, -s / (d - b))
+
+
+# -- segments ------------------------------------------------------------------------------------
+def _chord_over_h(t0, t1, a, c):
+    """(r(t1) - r(t0)) / (t1 - t0) as (X, Y), factored so that short segments keep their
+    digits."""
+    x = 3 * (t0 + t1)
+    return a * x, c * x + 3 - (t0 * t0 + t0 * t1 + t1 * t1)
+
+
+def _start_angle(phi0, tau, a, c):
+    """beta0 of the segment [phi0, phi0 + tau]: clockwise angle from its start tangent to its
+    chord, in (0, tau) for 0 < tau < pi."""
+    t0, t1 = at_turning(phi0, a, c), at_turning(phi0 + tau, a, c)
+    dx, dy = _chord_over_h(t0, t1, a, c)
+    tangent_angle = np.arctan2(2 * c * t0 - t0 * t0 + 1, 2 * a * t0)
+    return np.mod(tangent_angle - np.arctan2(dy, dx) + np.pi, 2 * np.pi) - np.pi
+
+
+def _domain(r, tau):
+    """Interval of phi0 for segments of turning tau in range r, or None if r turns less."""
+    lo = r.phi_lo + (OPEN_END if r.t_lo == -math.inf else 0.0)
+    hi = r.phi_hi - tau - (OPEN_END if r.t_hi == math.inf else 0.0)
+    return (lo, hi) if hi > lo else None
+
+
+def _refined_samples(f, lo, hi, n=SAMPLES, refine=True):
+    """Samples (x, f(x)) on [lo, hi], sorted, with (refine) the extremum near every interior
+    local extremum of the samples added: two roots meeting at a fold keep a sign change."""
+    x = np.linspace(lo, hi, n)
+    y = f(x)
+    if not refine:
+        return x, y
+    steps = np.diff(y)
+    extra_x, extra_y = [], []
+    for i in np.nonzero(steps[:-1] * steps[1:] < 0)[0] + 1:
+        sign = 1.0 if steps[i - 1] < 0 else -1.0   # refine a minimum of sign * f
+        best = minimize_scalar(lambda v: sign * float(f(v)), bounds=(x[i - 1], x[i + 1]),
+                               method="bounded", options={"xatol": 1e-13})
+        extra_x.append(best.x)
+        extra_y.append(sign * best.fun)
+    x, y = np.append(x, extra_x), np.append(y, extra_y)
+    order = np.argsort(x, kind="stable")
+    return x[order], y[order]
+
+
+def _roots(f, x, y, target, exact=True):
+    """All x with f(x) = target, bracketed by the sign changes of the samples y - target;
+    solved by brentq, or (not exact) interpolated linearly between the samples."""
+    e = y - target
+    found = list(x[e == 0])
+    for i in np.nonzero(e[:-1] * e[1:] < 0)[0]:
+        if exact:
+            found.append(brentq(lambda v: float(f(v)) - target, x[i], x[i + 1], xtol=1e-15,
+                                rtol=4 * np.finfo(float).eps))
+        else:
+            found.append(x[i] - e[i] * (x[i + 1] - x[i]) / (e[i + 1] - e[i]))
+    return sorted(found)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One T-cubic segment interpolating G1 data (a solution of `hermite`)."""
+    a: float
+    c: float
+    t_range: tuple          # (t0, t1), t0 < t1, on the affine T-cubic
+    reversed: bool          # P0 is the curve's point at t1: the segment runs t1 -> t0
+    mirrored: bool          # the similarity mirrors the T-cubic
+    poles: np.ndarray       # (4, 3) Bezier poles from P0 to P1, in the data's plane
+    alpha_range: tuple      # (min, max) of pointwise alpha along the segment
+    trend: str              # 'increasing' | 'decreasing': |kappa| from P0 to P1
+    monotone_range: tuple   # (t_lo, t_hi) of the monotone range that holds it
+    scale: float            # of the similarity: data units per unit of the affine T-cubic
+
+    @property
+    def length(self):
+        """Arc length, in the data's units."""
+        return abs(arc_length(*self.t_range, self.a, self.c)) * self.scale
+
+
+def score(segment, target_alpha=None):
+    """The documented measure (smaller is better): the spread of alpha, or with a target the
+    largest deviation from it."""
+    lo, hi = segment.alpha_range
+    return hi - lo if target_alpha is None else max(hi - target_alpha, target_alpha - lo)
+
+
+def _segment(data, a, c, r, phi0, tau, backward, exact=True):
+    t0, t1 = (float(np.clip(at_turning(p, a, c), r.t_lo, r.t_hi)) for p in (phi0, phi0 + tau))
+    h = t1 - t0
+    (d0, _, _), (d1, _, _) = derivatives(t0, a, c), derivatives(t1, a, c)
+    chord = h * np.array(_chord_over_h(t0, t1, a, c))
+    z = np.array([[0.0, 0.0], h / 3 * d0, chord - h / 3 * d1, chord]) @ [1, 1j]
+    if backward:
+        z = z[::-1] - z[3]
+    # The T-cubic turns clockwise, as does data with theta > 0; data turning the other way
+    # needs a mirror, and so does a reversed segment (it turns counter-clockwise).
+    mirrored = (data.theta0 < 0) != backward
+    w = z / z[3]
+    w = np.conj(w) if mirrored else w
+    poles = data.to_world(np.column_stack([w.real, w.imag]))
+    poles[0], poles[3] = data.p0, data.p1
+    # alpha is sampled evenly in turning angle, its interior extrema refined (if exact).
+    _, values = _refined_samples(lambda phi: alpha(at_turning(phi, a, c), a, c), phi0,
+                                 phi0 + tau, ALPHA_SAMPLES, exact)
+    trend = r.trend if not backward else {"increasing": "decreasing",
+                                          "decreasing": "increasing"}[r.trend]
+    return Segment(float(a), float(c), (t0, t1), bool(backward), bool(mirrored), poles,
+                   (float(np.min(values)), float(np.max(values))), trend, (r.t_lo, r.t_hi),
+                   float(data.chord / abs(z[3])))
+
+
+def _check_family(a, c):
+    if not (np.isfinite(a) and a > 0):
+        raise ValueError(f"the stretch a must be a positive number, got {a!r}")
+    if not np.isfinite(c):
+        raise ValueError(f"the shear c must be a finite number, got {c!r}")
+
+
+def _check_shape(data):
+    """InfeasibleHermite for data that no T-cubic of any (a, c) can interpolate."""
+    th0, th1 = data.theta0, data.theta1
+    if th0 == 0 and th1 == 0:
+        raise InfeasibleHermite("the data is straight (both tangents along the chord): a line "
+                                "interpolates it, a T-cubic never does", "straight")
+    if th0 * th1 < 0 and max(abs(th0), abs(th1)) < math.pi:   # (pi: a tangent back along)
+        raise InfeasibleHermite(
+            "the data is S-shaped (the tangents point to opposite sides of the chord): it needs "
+            "an inflection, and a T-cubic segment has none (its curvature never changes sign); "
+            "split the data at an inflection point into two C-shaped segments", "s-shaped")
+    if th0 == 0 or th1 == 0:
+        raise InfeasibleHermite(
+            "a tangent lies along the chord: that end would need zero curvature, which a "
+            "T-cubic reaches only at infinity; turn that tangent slightly, or use an LAC",
+            "tangent-on-chord")
+    if abs(th0) + abs(th1) >= math.pi:
+        raise InfeasibleHermite(
+            f"the tangents turn by {math.degrees(abs(th0) + abs(th1)):.1f} degrees (>= 180): the "
+            "tangent lines do not meet ahead of the chord; split the data into two segments",
+            "turning")
+    if abs(th0 - th1) <= 1e-12 * abs(th0 + th1):
+        raise InfeasibleHermite(
+            "the data is symmetric (equal angles at both ends): a spiral always has the larger "
+            "angle at its more curved end (Vogt's theorem), so only a circular arc fits; make "
+            "one end's tangent steeper than the other's", "symmetric")
+
+
+def _solve(data, a, c, exact=True):
+    """Every admissible segment for (a, c), unsorted and without duplicates; not exact: a
+    quick look (roots interpolated between samples, folds not refined) that may miss or
+    repeat solutions, for the coarse search of the automatic mode."""
+    th0, th1 = abs(data.theta0), abs(data.theta1)
+    tau = th0 + th1
+    found = []
+    for r in reversed(monotone_ranges(a, c)):   # t >= 0 first: c = 0 repeats it mirrored
+        domain = _domain(r, tau)
+        if domain is None:
+            continue
+
+        def f(phi0):
+            return _start_angle(phi0, tau, a, c)
+        x, y = _refined_samples(f, *domain, refine=exact)
+        for backward, target in ((False, th0), (True, th1)):
+            for phi0 in _roots(f, x, y, target, exact):
+                seg = _segment(data, a, c, r, phi0, tau, backward, exact)
+                if all(np.abs(seg.poles - s.poles).max() > SAME_SEGMENT * data.chord
+                       for s in found):
+                    found.append(seg)
+    return found
+
+
+@dataclass(frozen=True)
+class HermiteResult:
+    """The chosen segment and every admissible one for its (a, c), best first."""
+    segment: Segment
+    solutions: tuple
+    data: object            # the normalised data (hermite.HermiteData)
+    automatic: bool         # True if (a, c) was searched for
+
+
+def _best(segments, target_alpha):
+    return sorted(segments, key=lambda s: score(s, target_alpha))
+
+
+def hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
+    """G1 Hermite interpolation of P0, T0, P1, T1 by a segment of the affine T-cubic (a, c).
+
+    Points and tangents take 2 or 3 coordinates; a tangent's length is ignored.  With a and c
+    given (c defaults to 0 when only a is), every admissible segment is found and the best by
+    `score` chosen; with a None the family is searched (module docstring), over a alone if c
+    is given.  alpha: a target LCG slope for the choice.  Raises ValueError for bad data
+    (hermite.hermite_data) and InfeasibleHermite when no segment exists, saying why and what
+    would work.
+    """
+    data = hermite_data(p0, t0, p1, t1)
+    _check_shape(data)
+    if a is None:
+        if c is not None:
+            _check_family(1.0, c)
+        return _automatic(data, alpha, c)
+    c = 0.0 if c is None else c
+    _check_family(a, c)
+    found = _best(_solve(data, a, c), alpha)
+    if not found:
+        raise InfeasibleHermite(_outside_message(data, a, c), "outside-region")
+    return HermiteResult(found[0], tuple(found), data, False)
+
+
+def _automatic(data, target_alpha, c=None):
+    """Search a (and c unless given) for the best score: quick look on the grid, then
+    Nelder-Mead in (log a, c) or (log a) from the best grid point."""
+    def cost(a, c, exact=True):
+        found = _solve(data, a, abs(c), exact)
+        return min((score(s, target_alpha) for s in found), default=math.inf)
+
+    shears = C_SEARCH if c is None else [c]
+    best, a0, c0 = min((cost(a, y, exact=False), a, y) for a in A_SEARCH for y in shears)
+    if best == math.inf:
+        p, q = data.triangle
+        family = (f"a in [{A_SEARCH[0]:g}, {A_SEARCH[-1]:g}], "
+                  + (f"c in [0, {C_SEARCH[-1]:g}]" if c is None else f"c = {c:g}"))
+        hint = ("use an LAC segment or split the data" if c is None else
+                "try the automatic mode with c free too (c=None)")
+        raise InfeasibleHermite(
+            f"no affine T-cubic ({family}) interpolates this data: its tangent intersection "
+            f"(p, q) = ({p:.4g}, {abs(q):.4g}) lies outside all their regions; {hint}",
+            "outside-region")
+    log_lo, log_hi = math.log(A_SEARCH[0]), math.log(A_SEARCH[-1])
+
+    def objective(v):
+        if not (log_lo <= v[0] <= log_hi and (c is not None or abs(v[1]) <= C_SEARCH[-1])):
+            return math.inf
+        return cost(math.exp(v[0]), v[1] if c is None else c)
+    start = np.array([math.log(a0), c0] if c is None else [math.log(a0)])
+    simplex = start + np.vstack([np.zeros(len(start)), 0.1 * np.eye(len(start))])
+    refined = minimize(objective, start, method="Nelder-Mead",
+                       options={"xatol": 1e-3, "fatol": 1e-6, "maxfev": 80,
+                                "initial_simplex": simplex})
+    a, c = math.exp(refined.x[0]), (abs(refined.x[1]) if c is None else c)
+    found = _best(_solve(data, a, c), target_alpha)
+    return HermiteResult(found[0], tuple(found), data, True)
+
+
+def _outside_message(data, a, c):
+    p, q = data.triangle
+    # A quick look finds a solution only where the exact solver does (its samples are a subset).
+    works = [x for x in A_SEARCH if _solve(data, x, c, exact=False)]
+    if works:
+        span = (f"a = {works[0]:.3g}" if len(works) == 1 else
+                f"a from {min(works):.3g} to {max(works):.3g}")
+        hint = (f"with c = {c:g}, {span} works (of the a tried), or use the automatic mode "
+                "(a=None)")
+    elif any(_solve(data, x, y, exact=False) for x in A_SEARCH for y in C_SEARCH):
+        hint = "no a works with this c: use the automatic mode (a=None, c=None)"
+    else:
+        hint = "no affine T-cubic works: use an LAC segment or split the data"
+    return (f"the tangent intersection (p, q) = ({p:.4g}, {abs(q):.4g}) of the normalised data "
+            f"lies outside the region of existence for a = {a:g}, c = {c:g}; {hint}")
+
+
+# -- the region of existence ----------------------------------------------------------------------
+def feasible(p, q, a=1.0, c=0.0):
+    """Whether G1 data whose normalised tangent intersection is (p, q) has a segment for (a, c).
+
+    The same computation as the solver (about a millisecond): a live feasibility lamp."""
+    _check_family(a, c)
+    if not (q != 0 and np.isfinite(p) and np.isfinite(q)):
+        return False
+    theta0, theta1 = triangle_angles(p, abs(q))
+    p0, t0 = (0.0, 0.0), (math.cos(theta0), math.sin(theta0))
+    t1 = (math.cos(theta1), -math.sin(theta1))
+    return bool(_solve(hermite_data(p0, t0, (1.0, 0.0), t1), a, c))
+
+
+def angle_intervals(tau, a=1.0, c=0.0):
+    """For total turning tau (0 < tau < pi): [(lo, hi, monotone_range, reversed)], the
+    intervals of feasible start angles theta0 (then theta1 = tau - theta0), one per monotone
+    range and direction (reversed: P0 at the segment's t1 end)."""
+    _check_family(a, c)
+    result = []
+    for r in monotone_ranges(a, c):
+        domain = _domain(r, tau)
+        if domain is None:
+            continue
+        _, y = _refined_samples(lambda phi0: _start_angle(phi0, tau, a, c), *domain)
+        lo, hi = float(y.min()), float(y.max())
+        result += [(lo, hi, r, False), (tau - hi, tau - lo, r, True)]
+    return result
+
+
+@dataclass(frozen=True)
+class Lobe:
+    """The tangent intersections (q >= 0) reached by one monotone range in one direction."""
+    outline: np.ndarray     # (n, 2) closed polyline in the (p, q) plane
+    monotone_range: MonotoneRange
+    reversed: bool
+
+
+def region_boundary(a=1.0, c=0.0, samples=100):
+    """The region of existence in the normalised (p, q) plane (fig. 5), as one closed outline
+    per monotone range and direction; the region is their union and its mirror in q.
+
+    Each outline runs along the least start angle as the turning grows and back along the
+    largest (for the range t >= 0 and sqrt(6)/3 <= a <= 2.267 the least one is eq. (9), the
+    segments that start at t = 0).  A range that turns by more than pi reaches infinity: its outline
+    stops at a turning of pi (1 - 1e-3)."""
+    lobes = []
+    for r in monotone_ranges(a, c):
+        top = min(r.phi_hi - r.phi_lo, math.pi * (1 - 1e-3))
+        taus = top * 0.5 * (1 - np.cos(np.linspace(0, math.pi, samples + 2)[1:-1]))
+        ends = []
+        for tau in taus:
+            domain = _domain(r, tau)
+            _, y = _refined_samples(lambda phi0: _start_angle(phi0, tau, a, c), *domain)
+            ends.append((y.min(), y.max()))
+        lo, hi = np.array(ends).T
+        theta0 = np.concatenate([lo, hi[::-1], lo[:1]])
+        tau = np.concatenate([taus, taus[::-1], taus[:1]])
+        outline = np.column_stack(triangle_point(theta0, tau - theta0))
+        mirrored = np.column_stack([1 - outline[:, 0], outline[:, 1]])
+        lobes += [Lobe(outline, r, False), Lobe(mirrored, r, True)]
+    return lobes
+
+
+def region_area(a=1.0, c=0.0, nodes=64):
+    """Area of the whole region of existence (both halves p < 1/2 and p > 1/2, q > 0 and
+    q < 0) in the (p, q) plane; inf if a monotone range turns by more than pi.
+
+    In the triangle's angles dp dq = sin(theta0) sin(theta1) / sin^3(theta0 + theta1)
+    dtheta0 dtheta1; for each turning tau the union of `angle_intervals` is integrated in
+    closed form, and tau by Gauss-Legendre on the pieces between the ranges' turnings."""
+    ranges = monotone_ranges(a, c)
+    turns = sorted({min(r.phi_hi - r.phi_lo, math.pi) for r in ranges})
+    if any(r.phi_hi - r.phi_lo > math.pi * (1 + 1e-12) for r in ranges):
+        return math.inf
+    x, w = np.polynomial.legendre.leggauss(nodes)
+
+    def antiderivative(theta0, tau):
+        return (0.25 * np.sin(2 * theta0 - tau) - 0.5 * theta0 * np.cos(tau)) / np.sin(tau) ** 3
+
+    total, start = 0.0, 0.0
+    for stop in turns:
+        for tau, weight in zip(start + (stop - start) * 0.5 * (x + 1), 0.5 * (stop - start) * w):
+            covered = []
+            for lo, hi, _, _ in sorted(angle_intervals(tau, a, c), key=lambda i: i[0]):
+                if covered and lo <= covered[-1][1]:
+                    covered[-1][1] = max(covered[-1][1], hi)
+                else:
+                    covered.append([lo, hi])
+            total += weight * sum(antiderivative(hi, tau) - antiderivative(lo, tau)
+                                  for lo, hi in covered)
+        start = stop
+    return 2 * total

@@ -1,0 +1,47 @@
+"""Core segments -> Part geometry: a G1 Hermite T-cubic as a Part.BSplineCurve."""
+import FreeCAD
+import Part
+
+from ..core import tcubic
+
+
+def bezier_bspline(poles):
+    """Part.BSplineCurve of degree 3 with the 4 given poles, on [0, 1] (a Bezier segment as a
+    B-spline, the form FreeCAD's tools edit best)."""
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([FreeCAD.Vector(*map(float, p)) for p in poles], [4, 4],
+                                   [0.0, 1.0], False, 3)
+    return curve
+
+
+class TCubicSegment:
+    """What fa.tcubic_hermite returns.
+
+    curve: Part.BSplineCurve (degree 3, 4 poles) from p0 to p1 in the data's plane; a, c: the
+    family; t_range: (t0, t1) on the affine T-cubic; alpha_range: pointwise LCG slope along
+    it; trend: |kappa| 'increasing' or 'decreasing' from p0 to p1; length; reversed, mirrored:
+    how the T-cubic was laid onto the data; automatic: (a, c) searched for; solutions: every
+    admissible core segment for this (a, c), best first (solutions[0] is this one;
+    bezier_bspline(s.poles) makes any of them a curve); normal: the data's plane."""
+
+    def __init__(self, result):
+        seg = result.segment
+        self.curve = bezier_bspline(seg.poles)
+        self.a, self.c, self.t_range = seg.a, seg.c, seg.t_range
+        self.alpha_range, self.trend, self.length = seg.alpha_range, seg.trend, seg.length
+        self.reversed, self.mirrored = seg.reversed, seg.mirrored
+        self.automatic = result.automatic
+        self.solutions = result.solutions
+        self.normal = tuple(result.data.normal)
+
+    def __repr__(self):
+        lo, hi = self.alpha_range
+        return (f"<TCubicSegment a={self.a:.6g} c={self.c:.6g} t=[{self.t_range[0]:.6g}, "
+                f"{self.t_range[1]:.6g}] alpha {lo:.3g}..{hi:.3g} |kappa| {self.trend}, "
+                f"{len(self.solutions)} solution(s)>")
+
+
+def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
+    """fa.tcubic_hermite: FreeCAD vectors or sequences in, a TCubicSegment out."""
+    points = [tuple(v) for v in (p0, t0, p1, t1)]
+    return TCubicSegment(tcubic.hermite(*points, a=a, c=c, alpha=alpha))
