@@ -11,7 +11,6 @@ from matplotlib.collections import LineCollection
 
 from .core import CurvatureReport
 from .core.colours import aesthetic_colours
-from .core.report import EXTREMUM_MARGIN
 
 TREND_SIGN = {"increasing": 1, "decreasing": -1, "constant": 0}
 
@@ -152,14 +151,11 @@ def _draw_curvature(axes, reports, samples, colours, unit):
 
 
 def _lcg_window(report, sample, index):
-    """LCG points of piece `index` away from the features at its ends, where the LCG runs
-    off to infinity (EXTREMUM_MARGIN of the piece's length, as the report's fit)."""
+    """LCG points of piece `index` in the window of its fit, away from the features at its
+    ends where the LCG runs off to infinity."""
     piece = report.pieces[index]
-    margin = EXTREMUM_MARGIN * (piece.s1 - piece.s0)
-    lo = piece.s0 + (margin if index > 0 else 0.0)
-    hi = piece.s1 - (margin if index < len(report.pieces) - 1 else 0.0)
     s = sample["s"]
-    on = (sample["piece"] == index) & (s >= lo) & (s <= hi)
+    on = (sample["piece"] == index) & (s >= piece.lcg_s0) & (s <= piece.lcg_s1)
     x, y = sample["lcg_x"][on], sample["lcg_y"][on]
     finite = np.isfinite(x) & np.isfinite(y)
     return x[finite], y[finite]

@@ -54,6 +54,8 @@ class Piece:
     lcg_r2: float
     lcg_max_residual: float
     lac_deviation: float  # eq. (26) residual norm for alpha = lcg_slope, in [0, 1]
+    lcg_s0: float         # the arc-length window of the LCG fit and the alpha range: the
+    lcg_s1: float         # piece less EXTREMUM_MARGIN at ends that are extrema or inflections
 
 
 TRENDS = {1: "increasing", -1: "decreasing", 0: "constant"}
@@ -143,7 +145,7 @@ class CurvatureReport:
         ends = np.asarray(self._from_curve(field.to_parameter(boundaries)), dtype=float)
         kappa0, kappa1 = field.curvature(v0 + 1e-12), field.curvature(v1 - 1e-12)
         columns = [c.tolist() for c in (ends[:-1], ends[1:], s0, s1, kappa0, kappa1, alpha_min,
-                                        alpha_max, *fits, deviation)]
+                                        alpha_max, *fits, deviation, first, last)]
         return [Piece(*row[:4], TRENDS[trend], *row[4:])
                 for trend, *row in zip(trends.tolist(), *columns)]
 
