@@ -142,18 +142,21 @@ class CurvatureField:
         if self.rational:
             e = _add(_mul(w, e), _scale(6, _mul(_mul(w1, f), d)))
         self.straight = _vanishes(n)
-        self.constant = self.straight | (_vanishes(e) & self._flat_at_checkpoints())
+        self.constant = self.straight | self._flat_at_checkpoints(_vanishes(e))
         self._n, self._n_bound = n if self.planar else (None, None)
         self._e, self._e_bound = e
 
-    def _flat_at_checkpoints(self):
-        """Spans whose |kappa| agrees to CONSTANT_RTOL at CHECKPOINTS points: E can vanish
-        against its rounding bound where the curve is nearly straight and yet turns sharply
-        (a hairpin), which the values, computed from r's derivatives, still show."""
-        tau = np.broadcast_to(np.linspace(0, 1, CHECKPOINTS), (self.spans, CHECKPOINTS))
-        spans = np.broadcast_to(np.arange(self.spans)[:, None], tau.shape)
-        kappa = np.abs(self._local_at(spans, tau, order=2)[0])
-        return np.ptp(kappa, axis=1) <= CONSTANT_RTOL * kappa.max(axis=1)
+    def _flat_at_checkpoints(self, candidates):
+        """The candidate spans whose |kappa| agrees to CONSTANT_RTOL at CHECKPOINTS points:
+        E can vanish against its rounding bound where the curve is nearly straight and yet
+        turns sharply (a hairpin), which the values, computed from r's derivatives, show."""
+        flat = candidates.copy()
+        spans = np.nonzero(candidates)[0]
+        tau = np.broadcast_to(np.linspace(0, 1, CHECKPOINTS), (len(spans), CHECKPOINTS))
+        kappa = np.abs(self._local_at(np.broadcast_to(spans[:, None], tau.shape), tau,
+                                      order=2)[0])
+        flat[spans] = np.ptp(kappa, axis=1) <= CONSTANT_RTOL * kappa.max(axis=1, initial=0)
+        return flat
 
     def _arc_table(self):
         """(cuts, arc length at each cut): span space cut into sub-intervals on which the
