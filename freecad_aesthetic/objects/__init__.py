@@ -1,0 +1,1 @@
+"""Document objects (FeaturePython proxies) and their make_*() functions; no GUI import."""

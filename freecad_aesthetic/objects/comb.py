@@ -1,0 +1,334 @@
+"""The CurvatureComb document object: a parametric curvature comb on linked edges.
+
+    comb = make_comb(sketch)                        # all edges of an object
+    comb = make_comb((body_feature, ["Edge3"]))     # picked edges
+    comb = make_comb([(a, ["Edge1"]), b], mode="radius", side="concave", per_span=40)
+
+The comb's Shape is real geometry: the teeth as line segments (the first ToothCount edges, in
+curve order), then the envelope through the tips as B-splines.  It recomputes when a source
+changes.  Per tooth it keeps the data a view provider colours by (ToothCurvatures, ToothAlphas,
+ToothTrends; `tooth_colours(comb)` turns them into RGB), and the curvature extrema and
+inflections as MarkerPoints / MarkerKinds (properties, not geometry, so an exported comb holds
+only teeth and envelope).  A broken source (deleted object, missing or non-edge sub-element)
+empties the Shape and the data, prints the reason and leaves the object invalid.
+
+Headless: nothing here imports the GUI.
+"""
+import numpy as np
+
+import FreeCAD
+import Part
+
+from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, comb_size, envelope_spline,
+                         tooth_colours as _tooth_colours)
+from ..core.curvature import CurvatureField
+from ..fc.adapter import curve_and_range, edges_of, to_nurbs
+
+PROXY_VERSION = 1
+MODES = ("Curvature", "Radius", "Logarithmic")
+SIDES = ("Convex", "Concave")
+DENSITY_MODES = ("Per span", "Per length")
+COLOURINGS = ("Alpha", "Trend", "None")
+MIN_TOOTH = 1e-6          # mm, and MIN_TOOTH_RTOL of the comb's size: shorter teeth are left
+MIN_TOOTH_RTOL = 1e-6     # out (invisible, and OCC makes no edge of coincident points)
+SOURCE_ERRORS = (ValueError, TypeError, IndexError, Part.OCCError)
+
+
+def QT_TRANSLATE_NOOP(context, text):
+    """Marks tool tips for translation (lupdate) without importing Qt."""
+    return text
+
+
+# (type, name, group, tool tip, default): the settings, then the results the comb writes.
+SETTINGS = (
+    ("App::PropertyLinkSubListGlobal", "Sources", "Comb",
+     "The edges the comb stands on: whole objects (all their edges) or picked edges, also "
+     "inside a Body or Part", None),
+    ("App::PropertyEnumeration", "Mode", "Comb",
+     "Tooth length: Scale times the curvature, the radius of curvature, or "
+     "log(1 + curvature x the edges' size)", MODES),
+    ("App::PropertyBool", "AutoScale", "Comb",
+     "Scale the teeth so that the tallest is a fifth of the edges' size; one scale for all "
+     "edges of the comb, so they compare", True),
+    ("App::PropertyFloat", "Scale", "Comb",
+     "Tooth length per unit of the mode's quantity (written by the comb while AutoScale is "
+     "on)", 1.0),
+    ("App::PropertyEnumeration", "Side", "Comb",
+     "Convex: teeth away from the centre of curvature; Concave: towards it", SIDES),
+    ("App::PropertyEnumeration", "DensityMode", "Density",
+     "Teeth per knot span, or one tooth every ToothSpacing of arc length; the ends of every "
+     "span always carry a tooth", DENSITY_MODES),
+    ("App::PropertyIntegerConstraint", "TeethPerSpan", "Density",
+     "Teeth per knot span (DensityMode 'Per span')", (20, 1, MAX_PER_SPAN, 1)),
+    ("App::PropertyLength", "ToothSpacing", "Density",
+     "Arc length between teeth (DensityMode 'Per length')", 1.0),
+    ("App::PropertyBool", "Refine", "Density",
+     "Add teeth where the curvature changes fast", True),
+    ("App::PropertyBool", "Envelope", "Display",
+     "Add the curve through the tooth tips (B-splines, broken at curvature jumps)", True),
+    ("App::PropertyBool", "Markers", "Display",
+     "Find the curvature extrema and inflections (MarkerPoints, MarkerKinds)", True),
+    ("App::PropertyEnumeration", "Colouring", "Display",
+     "Tooth colours: by the LCG slope alpha and the curvature trend (paper 000's scheme), by "
+     "the trend only, or none", COLOURINGS),
+)
+RESULTS = (
+    ("App::PropertyInteger", "ToothCount", "Comb data",
+     "Number of teeth: the first ToothCount edges of the Shape, in curve order; the envelope "
+     "edges follow"),
+    ("App::PropertyFloatList", "ToothCurvatures", "Comb data",
+     "Curvature at each tooth's base (signed on a planar edge, against its plane normal)"),
+    ("App::PropertyFloatList", "ToothAlphas", "Comb data",
+     "Pointwise LCG slope alpha at each tooth (nan where undefined); empty unless Colouring "
+     "is Alpha"),
+    ("App::PropertyIntegerList", "ToothTrends", "Comb data",
+     "+1 / -1 where |curvature| increases / decreases along the edge, 0 where it is constant; "
+     "empty when Colouring is None"),
+    ("App::PropertyVectorList", "MarkerPoints", "Comb data",
+     "The curvature extrema and inflections on the edges (empty unless Markers is on)"),
+    ("App::PropertyStringList", "MarkerKinds", "Comb data",
+     "'max' or 'min' (of |curvature|) or 'inflection', for each of MarkerPoints"),
+)
+READ_ONLY_OUTPUT = 1 | 8    # App::Prop_ReadOnly | App::Prop_Output: the comb writes them
+
+
+class CurvatureComb:
+    """Proxy of a Part::FeaturePython curvature comb."""
+
+    def __init__(self, obj):
+        obj.Proxy = self
+        self.Type = "CurvatureComb"
+        self._fields = {}
+        self.ensure_properties(obj)
+
+    def ensure_properties(self, obj):
+        """Add the properties a comb lacks (a new one, or one saved by an older version) with
+        their defaults, and bring enumerations up to date keeping their value."""
+        present = obj.PropertiesList
+        for kind, name, group, tip, default in SETTINGS:
+            if name not in present:
+                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip))
+                if default is not None:
+                    setattr(obj, name, default)
+            elif kind == "App::PropertyEnumeration":
+                value = getattr(obj, name)
+                if list(obj.getEnumerationsOfProperty(name)) != list(default):
+                    setattr(obj, name, list(default))
+                    setattr(obj, name, value if value in default else default[0])
+        for kind, name, group, tip in RESULTS:
+            if name not in present:
+                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip),
+                                READ_ONLY_OUTPUT)
+        obj.setEditorMode("Scale", 1 if obj.AutoScale else 0)
+
+    # -- FreeCAD's calls -------------------------------------------------------------------
+    def onDocumentRestored(self, obj):
+        self.ensure_properties(obj)
+
+    def onChanged(self, obj, prop):
+        if prop == "AutoScale" and "Scale" in obj.PropertiesList:
+            obj.setEditorMode("Scale", 1 if obj.AutoScale else 0)
+
+    def execute(self, obj):
+        try:
+            curves = [to_nurbs(*curve_and_range(edge))[0] for edge in source_edges(obj)]
+            if not curves:
+                raise ValueError("no source edges: the linked objects were deleted, or none "
+                                 "were given")
+            entries = self._cached_fields(curves)
+        except SOURCE_ERRORS as error:
+            raise self._failure(obj, error) from None
+        shape, results, scale = build(obj, entries, comb_size(curves))
+        if obj.AutoScale:
+            obj.Scale = scale
+        for name, value in results.items():
+            setattr(obj, name, value)
+        obj.Shape = shape
+
+    def _cached_fields(self, curves):
+        """[field, markers or None] of each curve, reused while the curve is unchanged: a
+        change of the settings alone rebuilds no curvature field and finds no feature again."""
+        previous, self._fields = getattr(self, "_fields", {}), {}
+        entries = []
+        for curve in curves:
+            key = (curve.degree, curve.knots.tobytes(), curve.poles.tobytes(),
+                   curve.weights.tobytes())
+            entry = self._fields.get(key) or previous.get(key) or [CurvatureField(curve), None]
+            self._fields[key] = entry
+            entries.append(entry)
+        return entries
+
+    def _failure(self, obj, problem):
+        """Empties the Shape and the results and prints the reason; returns the exception
+        for execute to raise, by which FreeCAD marks the comb invalid with this message (the
+        next recompute tries again)."""
+        message = f"Curvature comb {obj.Label}: {problem}"
+        obj.Shape = Part.Shape()
+        obj.ToothCount = 0
+        for name in ("ToothCurvatures", "ToothAlphas", "ToothTrends", "MarkerPoints",
+                     "MarkerKinds"):
+            setattr(obj, name, [])
+        FreeCAD.Console.PrintError(message + "\n")
+        return ValueError(message)
+
+    # -- state saving: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads
+    def dumps(self):
+        return {"Type": self.Type, "Version": PROXY_VERSION}
+
+    def loads(self, state):
+        self.Type = (state or {}).get("Type", "CurvatureComb")
+        self._fields = {}
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def source_edges(comb):
+    """The edges of the comb's Sources, in the comb's coordinates ('' names all edges of an
+    object).  Degenerated edges (a sphere's poles) have no curve and are left out."""
+    comb_frame = container_placement(comb).inverse()
+    edges = []
+    for linked, subnames in comb.Sources:
+        names = [name for name in subnames if name]
+        to_comb = comb_frame.multiply(container_placement(linked))
+        for name in names or [None]:
+            try:
+                found = edges_of(linked, [name] if name else None)
+            except Part.OCCError as error:     # an index past the shape's edges
+                raise ValueError(f"{linked.Label}.{name} does not exist ({error}): did the "
+                                 "source's shape change?") from None
+            for _, edge in found:
+                if edge.Degenerated:
+                    continue
+                if not to_comb.isIdentity():
+                    edge = edge.copy()
+                    edge.Placement = to_comb.multiply(edge.Placement)
+                edges.append(edge)
+    return edges
+
+
+def container_placement(obj):
+    """Placement from the frame obj's Placement is in (its container's: a Body, an App::Part)
+    to global coordinates; identity at the document's top level."""
+    return obj.getGlobalPlacement().multiply(obj.Placement.inverse())
+
+
+def build(obj, entries, size):
+    """(Shape, results by property name, scale) of a comb with obj's settings on the curves
+    of `entries` ([field, markers or None]; the markers are stored there once found)."""
+    spacing = obj.ToothSpacing.Value if obj.DensityMode == "Per length" else None
+    combs = [CombCurve(field, size, obj.Mode.lower(), obj.TeethPerSpan, spacing, obj.Refine)
+             for field, _ in entries]
+    scale = auto_scale(combs, size) if obj.AutoScale else obj.Scale
+    flip = obj.Side == "Concave"
+    min_length = max(MIN_TOOTH, MIN_TOOTH_RTOL * size)
+    teeth, envelopes, curvature, alpha, trend = [], [], [], [], []
+    markers, kinds = [], []
+    for comb, entry in zip(combs, entries):
+        drawn, bases, tips = comb.teeth(scale, flip, min_length)
+        teeth += [Part.makeLine(b, t) for b, t in zip(map(tuple, bases.tolist()),
+                                                        map(tuple, tips.tolist()))]
+        curvature.append(comb.curvature[drawn])
+        if obj.Colouring == "Alpha":
+            alpha.append(comb.alpha()[drawn])
+        if obj.Colouring != "None":
+            trend.append(comb.trend()[drawn])
+        if obj.Envelope:
+            envelopes += [_bspline_edge(*envelope_spline(s, points))
+                          for s, points in comb.envelopes(scale, flip, min_length)]
+        if obj.Markers:
+            if entry[1] is None:
+                entry[1] = comb.markers()
+            points, names = entry[1]
+            markers += [FreeCAD.Vector(*p) for p in points.tolist()]
+            kinds += names
+    results = {"ToothCount": len(teeth), "ToothCurvatures": _joined(curvature),
+               "ToothAlphas": _joined(alpha), "ToothTrends": [int(t) for t in _joined(trend)],
+               "MarkerPoints": markers, "MarkerKinds": kinds}
+    return Part.Compound(teeth + envelopes), results, float(scale)
+
+
+def _joined(parts):
+    return np.concatenate(parts).tolist() if parts else []
+
+
+def _bspline_edge(degree, knots, mults, poles):
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([FreeCAD.Vector(*p) for p in poles.tolist()],
+                                   mults.tolist(), knots.tolist(), False, degree)
+    return curve.toShape()
+
+
+def tooth_colours(comb):
+    """RGB rows (in [0, 1]) for the comb's teeth by its Colouring; None for 'None'."""
+    return _tooth_colours(np.array(comb.ToothAlphas), np.array(comb.ToothTrends),
+                          comb.Colouring.lower())
+
+
+def _links(source):
+    """LinkSubList value for make_comb's source: an object, (object, names), or a list."""
+    if isinstance(source, FreeCAD.DocumentObject):
+        return [source]
+    if isinstance(source, tuple) and len(source) == 2 and isinstance(
+            source[0], FreeCAD.DocumentObject) and _names(source[1]) is not None:
+        return [(source[0], _names(source[1]))]
+    if isinstance(source, (list, tuple)) and source:
+        return [link for item in source for link in _links(item)]
+    raise TypeError("make_comb needs a document object, (object, ['Edge1', ...]) or a list of "
+                    f"them, got {source!r}; for a bare Part edge, Part.show(edge) first")
+
+
+def _names(names):
+    """Sub-element names as a list: from one string or a sequence of them; None otherwise."""
+    if isinstance(names, str):
+        return [names]
+    if isinstance(names, (list, tuple)) and all(isinstance(n, str) for n in names):
+        return list(names)
+    return None
+
+
+def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, spacing=None,
+              refine=True, envelope=True, markers=True, colouring="alpha",
+              name="CurvatureComb"):
+    """A CurvatureComb on `source` in its document, recomputed; returns the object.
+
+    source: a document object (all its edges), (object, ["Edge1", ...]), or a list of such.
+    scale: tooth length per unit of the mode's quantity; None scales automatically.
+    mode: 'curvature', 'radius' or 'logarithmic'.  side: 'convex' or 'concave'.
+    per_span: teeth per knot span, unless spacing (arc length between teeth) is given.
+    colouring: 'alpha', 'trend' or 'none'.  A broken source gives an invalid comb with the
+    reason in the Report view (and in obj.getStatusString()), not an exception.
+    """
+    links = _links(source)
+    settings = {"Mode": (mode, MODES), "Side": (side, SIDES), "Colouring": (colouring, COLOURINGS)}
+    chosen = {}
+    for prop, (value, options) in settings.items():
+        match = [o for o in options if o.lower() == str(value).lower()]
+        if not match:
+            raise ValueError(f"{prop.lower()} must be one of "
+                             f"{[o.lower() for o in options]}, got {value!r}")
+        chosen[prop] = match[0]
+    if int(per_span) != per_span or not 1 <= per_span <= MAX_PER_SPAN:
+        raise ValueError(f"per_span must be a whole number from 1 to {MAX_PER_SPAN}, got "
+                         f"{per_span!r}")
+    if spacing is not None and not spacing > 0:
+        raise ValueError(f"spacing must be a positive length, got {spacing!r}")
+    first = links[0]
+    document = (first if isinstance(first, FreeCAD.DocumentObject) else first[0]).Document
+    obj = document.addObject("Part::FeaturePython", name)
+    CurvatureComb(obj)
+    if FreeCAD.GuiUp:
+        obj.ViewObject.Proxy = 0     # FreeCAD's own Part view provider draws the Shape
+    obj.Sources = links
+    for prop, value in chosen.items():
+        setattr(obj, prop, value)
+    obj.AutoScale = scale is None
+    if scale is not None:
+        obj.Scale = float(scale)
+    obj.TeethPerSpan = int(per_span)
+    if spacing is not None:
+        obj.DensityMode = "Per length"
+        obj.ToothSpacing = float(spacing)
+    obj.Refine, obj.Envelope, obj.Markers = bool(refine), bool(envelope), bool(markers)
+    obj.recompute(True)    # with the sources, if they are not computed yet
+    return obj
