@@ -9,6 +9,7 @@ edge's parameters.
 
 An edge's Curve already carries the edge's (and so a document object's) Placement.
 """
+import FreeCAD
 import numpy as np
 import Part
 
@@ -129,3 +130,11 @@ def edges_of(obj, subnames=None):
             raise ValueError(f"{obj.Label}.{sub} is not an edge: select edges or whole objects")
         result.append((f"{obj.Label}.{sub}", shape.getElement(sub)))
     return result
+
+
+def container_placement(obj):
+    """Placement from the frame obj's Placement is in (its container's: a Body, an App::Part)
+    to global coordinates; identity at the document's top level and for objects without one."""
+    if not hasattr(obj, "getGlobalPlacement") or not hasattr(obj, "Placement"):
+        return FreeCAD.Placement()
+    return obj.getGlobalPlacement().multiply(obj.Placement.inverse())

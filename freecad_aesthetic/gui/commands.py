@@ -8,7 +8,7 @@ import FreeCAD
 import FreeCADGui
 
 import freecad_aesthetic as fa
-from ..fc.adapter import edges_of
+from ..fc.adapter import container_placement, edges_of
 from . import overlay
 
 ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
@@ -29,19 +29,13 @@ def selected_edges(selection):
     edges, problems = [], []
     for item in selection:
         obj = item.Object
-        placement = _container_placement(obj)
+        placement = container_placement(obj)
         for subnames in ([[s] for s in item.SubElementNames] or [None]):
             try:
                 edges += [(label, edge, placement) for label, edge in edges_of(obj, subnames)]
             except ValueError as error:
                 problems.append(str(error))
     return edges, problems
-
-
-def _container_placement(obj):
-    if not hasattr(obj, "getGlobalPlacement") or not hasattr(obj, "Placement"):
-        return FreeCAD.Placement()
-    return obj.getGlobalPlacement().multiply(obj.Placement.inverse())
 
 
 def analyze_selection():
