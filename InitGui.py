@@ -22,6 +22,8 @@ class AestheticWorkbench(FreeCADGui.Workbench):
     def Initialize(self):
         from freecad_aesthetic.gui import commands
         names = list(commands.COMMANDS)
+        from freecad_aesthetic.gui import tcubic_commands; names += list(tcubic_commands.COMMANDS)
+        from freecad_aesthetic.gui import comb_commands; names += list(comb_commands.COMMANDS)
         self.appendToolbar("Aesthetic analysis", names)
         self.appendMenu("&Aesthetic", names)
 

@@ -11,6 +11,11 @@ The macro API::
     seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
     fa.InfeasibleHermite            # raised when no segment exists (a ValueError)
 
+    seg = fa.make_tcubic_segment((obj1, "Edge1", "Last"), (obj2, "Edge1", "First"))
+    seg = fa.make_tcubic_segment(p0, p1, start_tangent=t0, end_tangent=t1, a=0.9)
+                                    # parametric TCubicSegment document object
+    comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
+
 Everything here runs headless; nothing imports the GUI.
 """
 from .core import CurvatureReport, analyze_nurbs
@@ -26,6 +31,16 @@ def analyze(edge, name=None):
     return analyze_shape(edge, name)
 
 
+def make_comb(source, **settings):
+    """A CurvatureComb document object on `source` (a document object: all its edges;
+    (object, ["Edge1", ...]); or a list of such), recomputed.  Settings: scale (None: auto),
+    mode ('curvature' | 'radius' | 'logarithmic'), side ('convex' | 'concave'), per_span or
+    spacing, refine, envelope, markers, colouring ('alpha' | 'trend' | 'none'), name; see
+    freecad_aesthetic.objects.comb.make_comb."""
+    from .objects.comb import make_comb as make
+    return make(source, **settings)
+
+
 def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     """G1 Hermite segment from an affine image of the Tschirnhausen cubic (paper 000): exact,
     a cubic B-spline with 4 poles, with monotone curvature.
@@ -37,3 +52,13 @@ def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     Raises ValueError for bad data and InfeasibleHermite when no segment exists."""
     from .fc.segments import tcubic_hermite as solve
     return solve(p0, t0, p1, t1, a=a, c=c, alpha=alpha)
+
+
+def make_tcubic_segment(start, end, start_tangent=None, end_tangent=None, a=1.0, c=0.0,
+                        auto=False, alpha=None, document=None, name="TCubicSegment"):
+    """A parametric TCubicSegment document object, recomputed.  start, end: (object, "EdgeN",
+    "First" | "Last") for a vertex of an edge (the tangent continues the edge), or a point
+    with start_tangent / end_tangent; see freecad_aesthetic.objects.tcubic_segment."""
+    from .objects.tcubic_segment import make_tcubic_segment as make
+    return make(start, end, start_tangent, end_tangent, a=a, c=c, auto=auto, alpha=alpha,
+                document=document, name=name)

@@ -317,8 +317,9 @@ def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, 
     document = (first if isinstance(first, FreeCAD.DocumentObject) else first[0]).Document
     obj = document.addObject("Part::FeaturePython", name)
     CurvatureComb(obj)
-    if FreeCAD.GuiUp:
-        obj.ViewObject.Proxy = 0     # FreeCAD's own Part view provider draws the Shape
+    if FreeCAD.GuiUp:      # the GUI layer draws it; imported only with a GUI
+        from ..gui.comb_viewprovider import ViewProviderCurvatureComb
+        ViewProviderCurvatureComb(obj.ViewObject)
     obj.Sources = links
     for prop, value in chosen.items():
         setattr(obj, prop, value)

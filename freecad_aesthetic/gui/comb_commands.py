@@ -1,0 +1,90 @@
+"""GUI command: Curvature comb.  Importing this module registers it."""
+import os
+
+import FreeCAD
+import FreeCADGui
+
+from .commands import ICONS, tell
+
+
+def comb_sources(selection):
+    """(make_comb source as Python text, [problem]) for a getSelectionEx() list: the picked
+    edges of 3D-view selections, whole objects picked in the tree.  Text, so that the macro
+    recorder writes the call."""
+    sources, problems = [], []
+    for item in selection:
+        obj = item.Object
+        edges = [name for name in item.SubElementNames if name.startswith("Edge")]
+        problems += [f"{obj.Label}.{name} is not an edge" for name in item.SubElementNames
+                     if not name.startswith("Edge")]
+        shape = getattr(obj, "Shape", None)
+        reference = f"FreeCAD.ActiveDocument.getObject({obj.Name!r})"
+        if edges:
+            sources.append(f"({reference}, {edges!r})")
+        elif item.SubElementNames:
+            continue
+        elif shape is not None and not shape.isNull() and shape.Edges:
+            sources.append(reference)
+        else:
+            problems.append(f"{obj.Label} has no edges")
+    return (f"[{', '.join(sources)}]" if sources else None), problems
+
+
+def create_comb():
+    """A comb on the selected edges, in one transaction, and its task panel; returns the
+    panel (None, with a message, when the selection has no edges)."""
+    document = FreeCAD.ActiveDocument
+    selection = FreeCADGui.Selection.getSelectionEx()
+    if document is None or not selection:
+        tell("Curvature comb: nothing selected. Select edges in the 3D view or objects in the "
+             "tree.", warning=True)
+        return None
+    source, problems = comb_sources(selection)
+    for problem in problems:
+        FreeCAD.Console.PrintWarning(f"Curvature comb: skipped {problem}\n")
+    if source is None:
+        tell(f"Curvature comb: no edges to comb ({'; '.join(problems)}).", warning=True)
+        return None
+    before = set(document.Objects)
+    document.openTransaction("Curvature comb")
+    try:
+        FreeCADGui.doCommand("import freecad_aesthetic as fa")
+        FreeCADGui.doCommand(f"fa.make_comb({source})")
+    except Exception as error:       # whatever make_comb refuses: say so, leave nothing
+        document.abortTransaction()
+        tell(f"Curvature comb: {error}", warning=True)
+        return None
+    combs = [o for o in document.Objects if o not in before]
+    if not combs:
+        document.abortTransaction()
+        tell("Curvature comb: no comb was made (see the Report view).", warning=True)
+        return None
+    comb = combs[0]
+    FreeCADGui.Selection.clearSelection()
+    from .comb_panel import CombTaskPanel
+    panel = CombTaskPanel(comb, opened_transaction=True)
+    FreeCADGui.Control.showDialog(panel)
+    tell(f"Curvature comb: {comb.Label}, {comb.ToothCount} teeth"
+         + (f"; {len(problems)} skipped (see the Report view)" if problems else ""),
+         warning=bool(problems) or not comb.isValid())
+    return panel
+
+
+class CreateCurvatureComb:
+    def GetResources(self):
+        return {"Pixmap": os.path.join(ICONS, "AestheticComb.svg"),
+                "MenuText": "Curvature comb",
+                "ToolTip": "A parametric curvature comb (teeth, envelope, markers at the "
+                           "curvature extrema and inflections) on the selected edges, or on "
+                           "all edges of the selected objects"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and not FreeCADGui.Control.activeDialog()
+
+    def Activated(self):
+        create_comb()
+
+
+COMMANDS = {"Aesthetic_CurvatureComb": CreateCurvatureComb()}
+for _name, _command in COMMANDS.items():
+    FreeCADGui.addCommand(_name, _command)

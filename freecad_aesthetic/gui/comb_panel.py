@@ -1,0 +1,204 @@
+"""The curvature comb's task panel (Gui.Control.showDialog, not modal).
+
+Every change sets the comb's property and recomputes it at once.  OK keeps the changes; Cancel
+puts back the settings the comb had when the panel opened.  The panel closes the document's
+transaction: opened by the command (the comb and the panel's changes are one undo step) or
+by the panel itself when it edits an existing comb.
+"""
+from PySide import QtCore, QtGui
+
+import FreeCADGui
+
+from ..objects.comb import COLOURINGS, DENSITY_MODES, MODES, SETTINGS
+
+SETTING_NAMES = [name for _, name, _, _, _ in SETTINGS if name != "Sources"]
+SLIDER_STEPS = 1000        # the scale slider spans SLIDER_DECADES around the scale it starts
+SLIDER_DECADES = 1.0       # from: 10x shorter to 10x longer teeth
+SCALE_DECIMALS = 6
+LEGEND = ("<b>Colour</b>: hue from α (blue α → −∞, green, red α → +∞); light where |κ| "
+          "increases, saturated where it decreases; grey where undefined.<br><b>Marks</b>: "
+          "black ● max |κ|, black ■ min |κ|, magenta ● inflection.")
+
+
+class CombTaskPanel:
+    """Edits one CurvatureComb live.  opened_transaction: the caller opened the document's
+    transaction (the command that made the comb); otherwise the panel opens one."""
+
+    def __init__(self, obj, opened_transaction=False):
+        self.obj = obj
+        self.document = obj.Document
+        self.created = opened_transaction
+        if not opened_transaction:
+            self.document.openTransaction("Edit curvature comb")
+        self.saved = {name: getattr(obj, name) for name in SETTING_NAMES}
+        self.form = QtGui.QWidget()
+        self.form.setObjectName("AestheticCombPanel")
+        self.form.setWindowTitle("Curvature comb")
+        grid = QtGui.QGridLayout(self.form)
+
+        self.auto = QtGui.QCheckBox("Auto scale")
+        self.auto.setToolTip("The tallest tooth is a fifth of the edges' size")
+        self.scale = QtGui.QDoubleSpinBox()
+        self.scale.setDecimals(SCALE_DECIMALS)
+        self.scale.setRange(0.0, 1e12)
+        self.scale.setToolTip("Tooth length per unit of the mode's quantity")
+        self.slider = QtGui.QSlider(QtCore.Qt.Horizontal)
+        self.slider.setRange(-SLIDER_STEPS, SLIDER_STEPS)
+        self.slider.setToolTip("Teeth up to 10x shorter or longer")
+        self.mode = _combo(MODES)
+        self.flip = QtGui.QCheckBox("Flip side (teeth towards the centre of curvature)")
+        self.density = _combo(DENSITY_MODES)
+        self.per_span = QtGui.QSpinBox()
+        self.per_span.setRange(*_constraint_range("TeethPerSpan"))
+        self.spacing = QtGui.QDoubleSpinBox()
+        self.spacing.setDecimals(4)
+        self.spacing.setRange(1e-4, 1e9)
+        self.spacing.setSuffix(" mm")
+        self.refine = QtGui.QCheckBox("Refine where the curvature changes fast")
+        self.envelope = QtGui.QCheckBox("Envelope")
+        self.markers = QtGui.QCheckBox("Markers at extrema and inflections")
+        self.colouring = _combo(COLOURINGS)
+        rows = (("Scale", self.auto, self.scale), (None, self.slider),
+                ("Mode", self.mode), ("Side", self.flip),
+                ("Density", self.density), ("Teeth per span", self.per_span),
+                ("Tooth spacing", self.spacing), (None, self.refine),
+                ("Display", self.envelope), (None, self.markers),
+                ("Colouring", self.colouring))
+        for row, (label, *widgets) in enumerate(rows):
+            if label:
+                grid.addWidget(QtGui.QLabel(label), row, 0)
+            for column, widget in enumerate(widgets, 1):
+                grid.addWidget(widget, row, column, 1, 3 - len(widgets))
+        legend = QtGui.QLabel(LEGEND)
+        legend.setWordWrap(True)
+        grid.addWidget(legend, len(rows), 0, 1, 3)
+        self._show_settings()
+        self.slider_origin = obj.Scale
+
+        self.auto.toggled.connect(self._auto_changed)
+        self.scale.valueChanged.connect(self._scale_typed)
+        self.slider.valueChanged.connect(self._slider_moved)
+        self.mode.currentTextChanged.connect(lambda text: self._apply("Mode", text))
+        self.flip.toggled.connect(
+            lambda on: self._apply("Side", "Concave" if on else "Convex"))
+        self.density.currentTextChanged.connect(self._density_changed)
+        self.per_span.valueChanged.connect(lambda n: self._apply("TeethPerSpan", n))
+        self.spacing.valueChanged.connect(lambda x: self._apply("ToothSpacing", x))
+        for name, box in (("Refine", self.refine), ("Envelope", self.envelope),
+                          ("Markers", self.markers)):
+            box.toggled.connect(lambda on, name=name: self._apply(name, on))
+        self.colouring.currentTextChanged.connect(lambda text: self._apply("Colouring", text))
+
+    # -- the widgets show the object ---------------------------------------------------------
+    def _show_settings(self):
+        obj = self.obj
+        widgets = (self.auto, self.scale, self.slider, self.mode, self.flip, self.density,
+                   self.per_span, self.spacing, self.refine, self.envelope, self.markers,
+                   self.colouring)
+        for widget in widgets:
+            widget.blockSignals(True)
+        self.auto.setChecked(obj.AutoScale)
+        self.scale.setValue(obj.Scale)
+        self.slider.setValue(0)
+        self.mode.setCurrentText(obj.Mode)
+        self.flip.setChecked(obj.Side == "Concave")
+        self.density.setCurrentText(obj.DensityMode)
+        self.per_span.setValue(obj.TeethPerSpan)
+        self.spacing.setValue(obj.ToothSpacing.Value)
+        self.refine.setChecked(obj.Refine)
+        self.envelope.setChecked(obj.Envelope)
+        self.markers.setChecked(obj.Markers)
+        self.colouring.setCurrentText(obj.Colouring)
+        for widget in widgets:
+            widget.blockSignals(False)
+        self._enable_density()
+
+    def _enable_density(self):
+        per_span = self.obj.DensityMode == "Per span"
+        self.per_span.setEnabled(per_span)
+        self.spacing.setEnabled(not per_span)
+
+    # -- the object follows the widgets -----------------------------------------------------
+    def _apply(self, name, value):
+        setattr(self.obj, name, value)
+        self.obj.recompute()
+        FreeCADGui.updateGui()
+
+    def _auto_changed(self, on):
+        self._apply("AutoScale", on)
+        self.scale.blockSignals(True)
+        self.scale.setValue(self.obj.Scale)
+        self.scale.blockSignals(False)
+        if on:
+            self._restart_slider()
+
+    def _manual_scale(self, value):
+        if self.obj.AutoScale:
+            self.auto.blockSignals(True)
+            self.auto.setChecked(False)
+            self.auto.blockSignals(False)
+            self.obj.AutoScale = False
+        self._apply("Scale", value)
+
+    def _scale_typed(self, value):
+        self._manual_scale(value)
+        self._restart_slider()
+
+    def _slider_moved(self, position):
+        value = self.slider_origin * 10 ** (SLIDER_DECADES * position / SLIDER_STEPS)
+        self.scale.blockSignals(True)
+        self.scale.setValue(value)
+        self.scale.blockSignals(False)
+        self._manual_scale(value)
+
+    def _restart_slider(self):
+        """The slider starts again from the current scale, at its middle."""
+        self.slider_origin = self.obj.Scale
+        self.slider.blockSignals(True)
+        self.slider.setValue(0)
+        self.slider.blockSignals(False)
+
+    def _density_changed(self, text):
+        self._apply("DensityMode", text)
+        self._enable_density()
+
+    # -- the task dialog's buttons -----------------------------------------------------------
+    def getStandardButtons(self):
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def accept(self):
+        self.document.commitTransaction()
+        self._close()
+        return True
+
+    def reject(self):
+        for name, value in self.saved.items():
+            if getattr(self.obj, name) != value:
+                setattr(self.obj, name, value)
+        self.obj.recompute()
+        # The command's transaction holds the comb: it stays, with its first settings.
+        (self.document.commitTransaction if self.created else
+         self.document.abortTransaction)()
+        self._close()
+        return True
+
+    def _close(self):
+        FreeCADGui.Control.closeDialog()
+        gui_document = FreeCADGui.getDocument(self.document.Name)
+        if gui_document is not None and gui_document.getInEdit() is not None:
+            gui_document.resetEdit()
+        self.document.recompute()
+
+
+def _combo(options):
+    combo = QtGui.QComboBox()
+    combo.addItems(list(options))
+    return combo
+
+
+def _constraint_range(name):
+    """(minimum, maximum) of an IntegerConstraint property, from SETTINGS' default."""
+    for _, setting, _, _, default in SETTINGS:
+        if setting == name:
+            return default[1], default[2]
+    raise KeyError(name)

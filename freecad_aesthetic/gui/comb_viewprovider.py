@@ -1,0 +1,236 @@
+"""The CurvatureComb's view provider: the comb drawn in Coin3D from the object's Shape and data.
+
+Display mode "Comb", a separator named COMB_NODE under the object's transform (its Placement):
+
+    COMB_NODE            SoSeparator
+      SoLightModel       BASE_COLOR: the scheme's exact colours, no shading
+      "teeth"            SoCoordinate3, SoMaterial (one colour per tooth, PER_PART), one
+                         SoLineSet line per tooth in the Shape's edge order: Part's view
+                         provider names a picked line i the Shape's Edge(i+1), that tooth
+      "envelope"         unpickable: a dark outline and, over it, the Shape's envelope edges as
+                         polylines, each vertex in the colour of the nearest tooth tip
+      "markers"          unpickable; when Markers is on, SoAnnotation groups "max", "min",
+                         "inflection" (overlay's shapes and colours)
+
+During a recompute the comb writes its data first and its Shape last: the drawing is rebuilt
+once, on the Shape.  Otherwise (a restored file, undo, a property set by hand) each part is
+rebuilt from what it depends on, and a colour list that does not fit the teeth (yet) falls
+back to the plain colour.
+"""
+import os
+
+import numpy as np
+from pivy import coin
+from scipy.spatial import cKDTree
+
+from ..objects.comb import tooth_colours
+from . import overlay
+from .commands import ICONS
+
+COMB_NODE = "AestheticComb"
+DISPLAY_MODE = "Comb"
+PLAIN_COLOUR = (0.1, 0.3, 0.75)       # Colouring 'None'
+OUTLINE_COLOUR = (0.2, 0.2, 0.2)
+TOOTH_WIDTH = 2.0
+ENVELOPE_WIDTH = 3.0
+OUTLINE_WIDTH = 2.0                   # added to the envelope's width
+ENVELOPE_DEFLECTION = 1e-3            # of the comb's size: polyline error of the envelope
+MARKER_KINDS = ("max", "min", "inflection")
+GEOMETRY = ("Shape", "ToothCount")
+COLOURS = ("Shape", "ToothCount", "ToothAlphas", "ToothTrends", "Colouring")
+MARKERS = ("Shape", "MarkerPoints", "MarkerKinds", "Markers")
+DATA = set(GEOMETRY + COLOURS + MARKERS)
+
+
+class ViewProviderCurvatureComb:
+    def __init__(self, vobj):
+        vobj.Proxy = self
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+        self.root = coin.SoSeparator()
+        self.root.setName(COMB_NODE)
+        light = coin.SoLightModel()
+        light.model = coin.SoLightModel.BASE_COLOR
+        self.root.addChild(light)
+        self.teeth = _group("teeth")
+        self.tooth_points = coin.SoCoordinate3()
+        self.tooth_colours = coin.SoMaterial()
+        binding = coin.SoMaterialBinding()
+        binding.value = coin.SoMaterialBinding.PER_PART
+        self.tooth_lines = coin.SoLineSet()
+        for node in (self.tooth_points, _line_style(TOOTH_WIDTH), self.tooth_colours, binding,
+                     self.tooth_lines):
+            self.teeth.addChild(node)
+        self.envelope = _group("envelope", pickable=False)
+        self.envelope_points = coin.SoCoordinate3()
+        outline_colour = coin.SoBaseColor()
+        outline_colour.rgb = OUTLINE_COLOUR
+        self.envelope_outline = coin.SoLineSet()
+        self.envelope_colours = coin.SoMaterial()
+        per_vertex = coin.SoMaterialBinding()
+        per_vertex.value = coin.SoMaterialBinding.PER_VERTEX
+        self.envelope_lines = coin.SoLineSet()
+        for node in (self.envelope_points, _line_style(ENVELOPE_WIDTH + OUTLINE_WIDTH),
+                     outline_colour, self.envelope_outline, _line_style(ENVELOPE_WIDTH),
+                     self.envelope_colours, per_vertex, self.envelope_lines):
+            self.envelope.addChild(node)
+        self.markers = _group("markers", pickable=False)
+        for node in (self.teeth, self.envelope, self.markers):
+            self.root.addChild(node)
+        self.tips = np.zeros((0, 3))
+        self.nearest_tip = np.zeros(0, dtype=int)    # per envelope vertex
+        vobj.addDisplayMode(self.root, DISPLAY_MODE)
+        self._refresh(DATA)
+
+    def getDisplayModes(self, vobj):
+        return [DISPLAY_MODE]
+
+    def getDefaultDisplayMode(self):
+        return DISPLAY_MODE
+
+    def setDisplayMode(self, mode):
+        return mode
+
+    def getIcon(self):
+        return os.path.join(ICONS, "AestheticComb.svg")
+
+    def updateData(self, obj, prop):
+        if prop not in DATA or not hasattr(self, "root"):
+            return
+        if "Recompute" not in obj.State:
+            self._refresh((prop,))
+        elif prop == "Shape":
+            self._refresh(DATA)
+
+    def _refresh(self, props):
+        if not DATA <= set(self.Object.PropertiesList):
+            return        # a file being restored: the properties come later, one by one
+        if any(p in GEOMETRY for p in props):
+            self._draw_geometry()
+        if any(p in COLOURS for p in props):
+            self._paint()
+        if any(p in MARKERS for p in props):
+            self._draw_markers()
+
+    # -- drawing ---------------------------------------------------------------------------
+    def _to_local(self, points):
+        """Points of the Shape (placed) without the object's Placement, which the transform
+        node above applies."""
+        matrix = np.array(self.Object.Placement.inverse().toMatrix().A).reshape(4, 4)
+        return np.asarray(points).reshape(-1, 3) @ matrix[:3, :3].T + matrix[:3, 3]
+
+    def _size(self):
+        shape = self.Object.Shape
+        return max(shape.BoundBox.DiagonalLength, 1e-9) if not shape.isNull() else 1.0
+
+    def _draw_geometry(self):
+        shape = self.Object.Shape
+        edges = shape.Edges if not shape.isNull() else []
+        count = min(self.Object.ToothCount, len(edges))
+        ends = self._to_local([[tuple(e.Vertexes[0].Point), tuple(e.Vertexes[-1].Point)]
+                               for e in edges[:count]])
+        self.tips = ends[1::2]
+        _set_lines(self.tooth_points, self.tooth_lines, [ends], [2] * count)
+        deflection = ENVELOPE_DEFLECTION * self._size()
+        polylines = [self._to_local([tuple(p) for p in e.discretize(Deflection=deflection)])
+                     for e in edges[count:]]
+        polylines = [p for p in polylines if len(p) >= 2]
+        counts = [len(p) for p in polylines]
+        _set_lines(self.envelope_points, self.envelope_lines, polylines, counts)
+        self.envelope_outline.numVertices.setValues(0, len(counts), counts)
+        self.envelope_outline.numVertices.setNum(len(counts))
+        vertices = np.concatenate(polylines) if polylines else np.zeros((0, 3))
+        self.nearest_tip = (cKDTree(self.tips).query(vertices)[1] if len(self.tips) and
+                            len(vertices) else np.zeros(len(vertices), dtype=int))
+
+    def _paint(self):
+        count = len(self.tips)
+        try:
+            colours = tooth_colours(self.Object)
+        except ValueError:       # alphas and trends of different lengths, mid-update
+            colours = None
+        if colours is None or len(colours) != count:
+            colours = np.tile(PLAIN_COLOUR, (count, 1))
+        _set_colours(self.tooth_colours, colours)
+        _set_colours(self.envelope_colours, colours[self.nearest_tip] if count else
+                     np.tile(PLAIN_COLOUR, (len(self.nearest_tip), 1)))
+
+    def _draw_markers(self):
+        self.markers.removeAllChildren()
+        obj = self.Object
+        points, kinds = list(obj.MarkerPoints), list(obj.MarkerKinds)
+        if not (obj.Markers and points and len(points) == len(kinds)):
+            return
+        radius = overlay.MARKER_SIZE * self._size()
+        for kind in MARKER_KINDS:
+            # MarkerPoints are in the comb's own frame, like the untransformed Shape.
+            where = [tuple(p) for p, k in zip(points, kinds) if k == kind]
+            self.markers.addChild(overlay._markers(kind, where, radius))
+
+    # -- editing -----------------------------------------------------------------------------
+    def doubleClicked(self, vobj):
+        import FreeCADGui
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None          # FreeCAD's own modes (Transform, ...)
+        import FreeCADGui
+        from .commands import tell
+        from .comb_panel import CombTaskPanel
+        if FreeCADGui.Control.activeDialog():
+            tell("Curvature comb: close the open task panel first.", warning=True)
+            return False
+        FreeCADGui.Control.showDialog(CombTaskPanel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui
+        FreeCADGui.Control.closeDialog()
+        return True
+
+    # Nothing to save: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads.
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def _group(name, pickable=True):
+    group = coin.SoSeparator()
+    group.setName(name)
+    if not pickable:
+        pick = coin.SoPickStyle()
+        pick.style = coin.SoPickStyle.UNPICKABLE
+        group.addChild(pick)
+    return group
+
+
+def _line_style(width):
+    style = coin.SoDrawStyle()
+    style.lineWidth = width
+    return style
+
+
+def _set_lines(coordinates, lines, polylines, counts):
+    points = np.concatenate(polylines) if polylines and len(counts) else np.zeros((0, 3))
+    coordinates.point.setValues(0, len(points), points.tolist())
+    coordinates.point.setNum(len(points))
+    lines.numVertices.setValues(0, len(counts), counts)
+    lines.numVertices.setNum(len(counts))
+
+
+def _set_colours(material, colours):
+    colours = np.asarray(colours, dtype=float).reshape(-1, 3)
+    if not len(colours):
+        colours = np.array([PLAIN_COLOUR])
+    material.diffuseColor.setValues(0, len(colours), colours.tolist())
+    material.diffuseColor.setNum(len(colours))

@@ -1,0 +1,193 @@
+"""GUI commands: T-cubic segment (with its task panel) and T-cubic maps, and the segment's
+view provider.  Importing this module registers the commands."""
+import os
+
+import FreeCAD
+import FreeCADGui
+
+from ..fc.adapter import container_placement
+from .commands import ICONS, tell
+
+SEGMENT_COLOUR = (0.1, 0.45, 0.85)    # apart from the black edges it joins
+SEGMENT_WIDTH = 3.0
+ENDS_TOLERANCE = 1e-7    # a picked vertex is an edge's end if this close (relative to the edge)
+
+
+def edge_ends(edge):
+    """The points at the edge's First and Last parameter."""
+    return {"First": edge.valueAt(edge.FirstParameter), "Last": edge.valueAt(edge.LastParameter)}
+
+
+def _vertex_end(obj, subname):
+    """(obj, "EdgeN", which) for a vertex of obj's shape that ends one of its edges."""
+    point = obj.Shape.getElement(subname).Point
+    for index, edge in enumerate(obj.Shape.Edges, 1):
+        if edge.Degenerated:
+            continue
+        size = max(edge.BoundBox.DiagonalLength, 1e-12)
+        for which, end in edge_ends(edge).items():
+            if (end - point).Length <= ENDS_TOLERANCE * size:
+                return obj, f"Edge{index}", which
+    raise ValueError(f"{obj.Label}.{subname} ends no edge of {obj.Label}")
+
+
+def picked_ends(selection):
+    """The two ends a selection gives: [(object, "EdgeN", "First" | "Last")] * 2, in
+    selection order (the first starts the segment).
+
+    A picked vertex is that end of an edge having it (the first such edge); a picked edge
+    takes the end nearest the other pick (for two edges: the closest pair of ends that are
+    apart).  Raises ValueError saying what to pick."""
+    picks = [(item.Object, name) for item in selection for name in item.SubElementNames]
+    if len(picks) != 2 or not all(n.startswith(("Vertex", "Edge")) for _, n in picks):
+        raise ValueError("select two vertices at the ends of edges, or two edges, in the 3D "
+                         f"view (got {len(picks)} sub-element(s): "
+                         f"{', '.join(o.Label + '.' + n for o, n in picks) or 'none'})")
+    choices = []
+    for obj, name in picks:
+        if name.startswith("Vertex"):
+            choices.append([_vertex_end(obj, name)])
+        else:
+            choices.append([(obj, name, which) for which in ("First", "Last")])
+
+    def point(end):     # global: the two picks may sit in different containers
+        obj, name, which = end
+        return container_placement(obj).multVec(edge_ends(obj.Shape.getElement(name))[which])
+    pairs = [(first, second) for first in choices[0] for second in choices[1]]
+    apart = [pair for pair in pairs if (point(pair[0]) - point(pair[1])).Length > 0]
+    if not apart:
+        raise ValueError("the two picks are at the same point: a segment needs a gap")
+    return list(min(apart, key=lambda pair: (point(pair[0]) - point(pair[1])).Length))
+
+
+def _code(end):
+    obj, name, which = end
+    return (f"(App.getDocument({obj.Document.Name!r}).getObject({obj.Name!r}), {name!r}, "
+            f"{which!r})")
+
+
+def _describe(end):
+    obj, name, which = end
+    return f"{obj.Label}.{name} ({which.lower()} end)"
+
+
+class CreateTCubicSegment:
+    def GetResources(self):
+        return {"Pixmap": os.path.join(ICONS, "AestheticTCubic.svg"),
+                "MenuText": "T-cubic segment",
+                "ToolTip": "A G1 blend with monotone curvature (an affine Tschirnhausen cubic, "
+                           "an exact cubic B-spline) between two selected edge ends: pick two "
+                           "vertices, or two edges (their nearest ends)"}
+
+    def IsActive(self):
+        return (FreeCAD.ActiveDocument is not None and not FreeCADGui.Control.activeDialog()
+                and bool(FreeCADGui.Selection.getSelection()))
+
+    def Activated(self):
+        create_segment()
+
+
+def create_segment():
+    """The T-cubic segment between the selected ends, in one transaction, and its task panel;
+    returns the panel (None, with a message, if the selection does not fit)."""
+    try:
+        start, end = picked_ends(FreeCADGui.Selection.getSelectionEx())
+    except ValueError as error:
+        tell(f"T-cubic segment: {error}", warning=True)
+        return None
+    from .tcubic_panel import TCubicTaskPanel
+    document = start[0].Document
+    document.openTransaction("T-cubic segment")
+    # Through the console, as Draft does, so that a recorded macro repeats it.  Auto first:
+    # the straightest segment; moving a slider in the panel takes over.
+    FreeCADGui.addModule("freecad_aesthetic")
+    FreeCADGui.doCommand(f"freecad_aesthetic.make_tcubic_segment({_code(start)}, "
+                         f"{_code(end)}, auto=True)")
+    obj = document.ActiveObject
+    if getattr(getattr(obj, "Proxy", None), "Type", None) != "TCubicSegment":
+        document.abortTransaction()
+        tell("T-cubic segment: the segment could not be made (see the Report view)", True)
+        return None
+    FreeCADGui.Selection.clearSelection()
+    panel = TCubicTaskPanel(obj, f"From {_describe(start)} to {_describe(end)}")
+    FreeCADGui.Control.showDialog(panel)
+    return panel
+
+
+class ShowTCubicMaps:
+    def GetResources(self):
+        return {"Pixmap": os.path.join(ICONS, "AestheticTCubicMaps.svg"),
+                "MenuText": "T-cubic maps",
+                "ToolTip": "Paper 000's maps of the affine T-cubic: the LCG slope alpha and the "
+                           "curvature trend over (a, t) and (c, t); a selected T-cubic segment "
+                           "is marked"}
+
+    def IsActive(self):
+        return True
+
+    def Activated(self):
+        show_maps_for_selection()
+
+
+def show_maps_for_selection():
+    """The maps for the selected TCubicSegment's (a, c) with it marked, else a = 1, c = 0."""
+    from .tcubic_panel import show_maps
+    for obj in FreeCADGui.Selection.getSelection():
+        proxy = getattr(obj, "Proxy", None)
+        if getattr(proxy, "Type", None) == "TCubicSegment":
+            segment = tuple(obj.TRange) if obj.Feasible and len(obj.TRange) == 2 else None
+            return show_maps(obj.A, obj.C, segment)
+    return show_maps()
+
+
+class ViewProviderTCubicSegment:
+    """Shows the segment's edge, its icon in the tree, and the task panel on double click
+    (every change made there one undo step)."""
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+        vobj.LineColor = SEGMENT_COLOUR
+        vobj.LineWidth = SEGMENT_WIDTH
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+
+    def getIcon(self):
+        return os.path.join(ICONS, "AestheticTCubic.svg")
+
+    def getDefaultDisplayMode(self):
+        return "Flat Lines"
+
+    def doubleClicked(self, vobj):
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None       # FreeCAD's own modes (Transform, ...)
+        from .tcubic_panel import TCubicTaskPanel
+        vobj.Object.Document.openTransaction("Edit T-cubic segment")
+        FreeCADGui.Control.showDialog(TCubicTaskPanel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        FreeCADGui.Control.closeDialog()
+        return True
+
+    # Nothing to save: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads.
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+COMMANDS = {"Aesthetic_TCubicSegment": CreateTCubicSegment(),
+            "Aesthetic_TCubicMaps": ShowTCubicMaps()}
+for _name, _command in COMMANDS.items():
+    FreeCADGui.addCommand(_name, _command)

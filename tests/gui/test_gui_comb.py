@@ -1,0 +1,24 @@
+"""Runs gui_comb.py in FreeCAD's GUI under Xvfb with test_gui.py's runner."""
+import os
+from unittest import mock
+
+import pytest
+
+import test_gui
+
+SCRIPT = os.path.join(test_gui.HERE, "gui_comb.py")
+
+
+@pytest.fixture(scope="module")
+def comb_result(tmp_path_factory):
+    # test_gui's fixture, called as the plain function it wraps, on this script.
+    with mock.patch.object(test_gui, "SCRIPT", SCRIPT):
+        return test_gui.gui_result.__wrapped__(tmp_path_factory)
+
+
+def test_comb_gui(comb_result):
+    assert comb_result["error"] is None, comb_result["error"]
+    failed = {name: c["detail"] for name, c in comb_result["checks"].items() if not c["ok"]}
+    assert not failed, failed
+    assert len(comb_result["checks"]) >= 30, sorted(comb_result["checks"])
+    assert comb_result["ok"] and comb_result["returncode"] == 0
