@@ -20,10 +20,8 @@ class AestheticWorkbench(FreeCADGui.Workbench):
                                            "AestheticWorkbench.svg")
 
     def Initialize(self):
-        from freecad_aesthetic.gui import commands
-        names = list(commands.COMMANDS)
-        from freecad_aesthetic.gui import tcubic_commands; names += list(tcubic_commands.COMMANDS)
-        from freecad_aesthetic.gui import comb_commands; names += list(comb_commands.COMMANDS)
+        from freecad_aesthetic.gui import comb_commands, commands, tcubic_commands
+        names = [*commands.COMMANDS, *comb_commands.COMMANDS, *tcubic_commands.COMMANDS]
         self.appendToolbar("Aesthetic analysis", names)
         self.appendMenu("&Aesthetic", names)
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+ANGLE_TOLERANCE = 1e-12     # base angles this small are rounding: the tangent is on the chord
 COPLANAR_TOLERANCE = 1e-9   # largest sine of a tangent's angle out of the data's plane
 COINCIDENT_TOLERANCE = 64 * np.finfo(float).eps   # chord length relative to the coordinates
 
@@ -135,6 +136,6 @@ def hermite_data(p0, t0, p1, t1):
                          "a planar segment cannot interpolate it")
     e2 = np.cross(normal, e1)
     t0, t1 = (_unit(n, t - (t @ normal) * normal) for n, t in (("t0", t0), ("t1", t1)))
-    theta0 = float(np.arctan2(t0 @ e2, t0 @ e1))
-    theta1 = float(-np.arctan2(t1 @ e2, t1 @ e1))
+    theta0, theta1 = (0.0 if abs(t) <= ANGLE_TOLERANCE else float(t) for t in
+                      (np.arctan2(t0 @ e2, t0 @ e1), -np.arctan2(t1 @ e2, t1 @ e1)))
     return HermiteData(p0, p1, t0, t1, normal, e1, e2, float(chord), theta0, theta1)

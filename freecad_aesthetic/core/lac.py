@@ -50,7 +50,6 @@ _GAUSS = np.polynomial.legendre.leggauss(NODES)
 MAX_ANGLE_STEP = 0.5        # panel length in theta
 MAX_LOG_RADIUS_STEP = 2.0   # panel length in log rho
 MAX_LOG_RATIO = 1e4         # largest log(rho_end / rho_start) the solver tries
-ANGLE_TOLERANCE = 1e-12     # base angles this small are rounding: the tangent is on the chord
 LIMIT_REACHED = 40.0        # (alpha-dependent) ell beyond which the shape is its limit to ~e^-40
 
 
@@ -384,7 +383,7 @@ class LACSegment:
 def _shape(data):
     """(larger, smaller base angle, reversed, mirrored) for C-shaped data; InfeasibleHermite
     for data no LAC segment can interpolate."""
-    th0, th1 = (0.0 if abs(t) <= ANGLE_TOLERANCE else t for t in (data.theta0, data.theta1))
+    th0, th1 = data.theta0, data.theta1   # hermite_data snaps rounding-level angles to 0
     if th0 == 0 and th1 == 0:
         raise InfeasibleHermite("the data is straight (both tangents along the chord): a line "
                                 "interpolates it, not an LAC segment", "straight")

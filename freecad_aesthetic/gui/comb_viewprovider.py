@@ -26,6 +26,7 @@ from scipy.spatial import cKDTree
 from ..objects.comb import tooth_colours
 from . import overlay
 from .commands import ICONS
+from .panel_viewprovider import PanelViewProvider
 
 COMB_NODE = "AestheticComb"
 DISPLAY_MODE = "Comb"
@@ -42,7 +43,7 @@ MARKERS = ("Shape", "MarkerPoints", "MarkerKinds", "Markers")
 DATA = set(GEOMETRY + COLOURS + MARKERS)
 
 
-class ViewProviderCurvatureComb:
+class ViewProviderCurvatureComb(PanelViewProvider):
     def __init__(self, vobj):
         vobj.Proxy = self
 
@@ -166,17 +167,10 @@ class ViewProviderCurvatureComb:
         for kind in MARKER_KINDS:
             # MarkerPoints are in the comb's own frame, like the untransformed Shape.
             where = [tuple(p) for p, k in zip(points, kinds) if k == kind]
-            self.markers.addChild(overlay._markers(kind, where, radius))
+            self.markers.addChild(overlay.feature_markers(kind, where, radius))
 
     # -- editing -----------------------------------------------------------------------------
-    def doubleClicked(self, vobj):
-        import FreeCADGui
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None          # FreeCAD's own modes (Transform, ...)
+    def open_panel(self, vobj):
         import FreeCADGui
         from .commands import tell
         from .comb_panel import CombTaskPanel
@@ -185,23 +179,6 @@ class ViewProviderCurvatureComb:
             return False
         FreeCADGui.Control.showDialog(CombTaskPanel(vobj.Object))
         return True
-
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        import FreeCADGui
-        FreeCADGui.Control.closeDialog()
-        return True
-
-    # Nothing to save: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads.
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def _group(name, pickable=True):

@@ -50,7 +50,7 @@ def build_overlay(analyses, step=None):
     extent = np.ptp(np.concatenate(every_point), axis=0) if every_point else np.zeros(3)
     radius = MARKER_SIZE * max(float(np.linalg.norm(extent)), 1e-9)
     for kind, positions in features.items():
-        root.addChild(_markers(kind, np.concatenate(positions) if positions else [], radius))
+        root.addChild(feature_markers(kind, np.concatenate(positions) if positions else [], radius))
     return root
 
 
@@ -102,7 +102,7 @@ def _run_lengths(piece):
     return len(counts), counts
 
 
-def _markers(kind, positions, radius):
+def feature_markers(kind, positions, radius):
     group = coin.SoAnnotation()      # drawn after the scene, over the curve and the shapes
     group.setName(kind)
     solid = coin.SoShapeHints()      # back-face culling: without a depth test the far side

@@ -7,6 +7,7 @@ import FreeCADGui
 
 from ..fc.adapter import container_placement
 from .commands import ICONS, tell
+from .panel_viewprovider import PanelViewProvider
 
 SEGMENT_COLOUR = (0.1, 0.45, 0.85)    # apart from the black edges it joins
 SEGMENT_WIDTH = 3.0
@@ -140,7 +141,7 @@ def show_maps_for_selection():
     return show_maps()
 
 
-class ViewProviderTCubicSegment:
+class ViewProviderTCubicSegment(PanelViewProvider):
     """Shows the segment's edge, its icon in the tree, and the task panel on double click
     (every change made there one undo step)."""
 
@@ -158,33 +159,11 @@ class ViewProviderTCubicSegment:
     def getDefaultDisplayMode(self):
         return "Flat Lines"
 
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None       # FreeCAD's own modes (Transform, ...)
+    def open_panel(self, vobj):
         from .tcubic_panel import TCubicTaskPanel
         vobj.Object.Document.openTransaction("Edit T-cubic segment")
         FreeCADGui.Control.showDialog(TCubicTaskPanel(vobj.Object))
         return True
-
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        FreeCADGui.Control.closeDialog()
-        return True
-
-    # Nothing to save: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads.
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 COMMANDS = {"Aesthetic_TCubicSegment": CreateTCubicSegment(),

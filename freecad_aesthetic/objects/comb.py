@@ -22,9 +22,9 @@ import Part
 from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, comb_size, envelope_spline,
                          tooth_colours as _tooth_colours)
 from ..core.curvature import CurvatureField
-from ..fc.adapter import curve_and_range, edges_of, to_nurbs
+from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
+from .base import FeatureProxy
 
-PROXY_VERSION = 1
 MODES = ("Curvature", "Radius", "Logarithmic")
 SIDES = ("Convex", "Concave")
 DENSITY_MODES = ("Per span", "Per length")
@@ -32,11 +32,6 @@ COLOURINGS = ("Alpha", "Trend", "None")
 MIN_TOOTH = 1e-6          # mm, and MIN_TOOTH_RTOL of the comb's size: shorter teeth are left
 MIN_TOOTH_RTOL = 1e-6     # out (invisible, and OCC makes no edge of coincident points)
 SOURCE_ERRORS = (ValueError, TypeError, IndexError, Part.OCCError)
-
-
-def QT_TRANSLATE_NOOP(context, text):
-    """Marks tool tips for translation (lupdate) without importing Qt."""
-    return text
 
 
 # (type, name, group, tool tip, default): the settings, then the results the comb writes.
@@ -89,45 +84,23 @@ RESULTS = (
     ("App::PropertyStringList", "MarkerKinds", "Comb data",
      "'max' or 'min' (of |curvature|) or 'inflection', for each of MarkerPoints"),
 )
-READ_ONLY_OUTPUT = 1 | 8    # App::Prop_ReadOnly | App::Prop_Output: the comb writes them
 
 
-class CurvatureComb:
+class CurvatureComb(FeatureProxy):
     """Proxy of a Part::FeaturePython curvature comb."""
+    TYPE, SETTINGS, RESULTS = "CurvatureComb", SETTINGS, RESULTS
 
     def __init__(self, obj):
-        obj.Proxy = self
-        self.Type = "CurvatureComb"
         self._fields = {}
-        self.ensure_properties(obj)
+        super().__init__(obj)
 
-    def ensure_properties(self, obj):
-        """Add the properties a comb lacks (a new one, or one saved by an older version) with
-        their defaults, and bring enumerations up to date keeping their value."""
-        present = obj.PropertiesList
-        for kind, name, group, tip, default in SETTINGS:
-            if name not in present:
-                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip))
-                if default is not None:
-                    setattr(obj, name, default)
-            elif kind == "App::PropertyEnumeration":
-                value = getattr(obj, name)
-                if list(obj.getEnumerationsOfProperty(name)) != list(default):
-                    setattr(obj, name, list(default))
-                    setattr(obj, name, value if value in default else default[0])
-        for kind, name, group, tip in RESULTS:
-            if name not in present:
-                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip),
-                                READ_ONLY_OUTPUT)
+    def set_editor_modes(self, obj):
         obj.setEditorMode("Scale", 1 if obj.AutoScale else 0)
 
     # -- FreeCAD's calls -------------------------------------------------------------------
-    def onDocumentRestored(self, obj):
-        self.ensure_properties(obj)
-
     def onChanged(self, obj, prop):
         if prop == "AutoScale" and "Scale" in obj.PropertiesList:
-            obj.setEditorMode("Scale", 1 if obj.AutoScale else 0)
+            self.set_editor_modes(obj)
 
     def execute(self, obj):
         try:
@@ -171,16 +144,9 @@ class CurvatureComb:
         FreeCAD.Console.PrintError(message + "\n")
         return ValueError(message)
 
-    # -- state saving: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads
-    def dumps(self):
-        return {"Type": self.Type, "Version": PROXY_VERSION}
-
     def loads(self, state):
-        self.Type = (state or {}).get("Type", "CurvatureComb")
+        super().loads(state)
         self._fields = {}
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def source_edges(comb):
@@ -205,12 +171,6 @@ def source_edges(comb):
                     edge.Placement = to_comb.multiply(edge.Placement)
                 edges.append(edge)
     return edges
-
-
-def container_placement(obj):
-    """Placement from the frame obj's Placement is in (its container's: a Body, an App::Part)
-    to global coordinates; identity at the document's top level."""
-    return obj.getGlobalPlacement().multiply(obj.Placement.inverse())
 
 
 def build(obj, entries, size):

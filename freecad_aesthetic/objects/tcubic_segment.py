@@ -23,17 +23,11 @@ import Part
 
 from ..core.hermite import InfeasibleHermite
 from ..fc.adapter import container_placement, edges_of
+from .base import FeatureProxy
 from ..fc.segments import tcubic_hermite
 
-PROXY_VERSION = 1
 ENDS = ("First", "Last")
 SOURCE_ERRORS = (ValueError, TypeError, IndexError, AttributeError, Part.OCCError)
-READ_ONLY_OUTPUT = 1 | 8    # App::Prop_ReadOnly | App::Prop_Output: the object writes them
-
-
-def QT_TRANSLATE_NOOP(context, text):
-    """Marks tool tips for translation (lupdate) without importing Qt."""
-    return text
 
 
 # (type, name, group, tool tip, default): the settings, then the results the object writes.
@@ -83,30 +77,11 @@ RESULTS = (
 )
 
 
-class TCubicSegment:
+class TCubicSegment(FeatureProxy):
     """Proxy of a Part::FeaturePython G1 Hermite T-cubic segment."""
+    TYPE, SETTINGS, RESULTS = "TCubicSegment", SETTINGS, RESULTS
 
-    def __init__(self, obj):
-        obj.Proxy = self
-        self.Type = "TCubicSegment"
-        self.ensure_properties(obj)
-
-    def ensure_properties(self, obj):
-        """Add the properties the object lacks (a new one, or one saved by an older
-        version) with their defaults; set the editor modes."""
-        present = obj.PropertiesList
-        for kind, name, group, tip, default in SETTINGS:
-            if name not in present:
-                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip))
-                if default is not None:
-                    setattr(obj, name, list(default) if isinstance(default, tuple) else default)
-        for kind, name, group, tip in RESULTS:
-            if name not in present:
-                obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip),
-                                READ_ONLY_OUTPUT)
-        self._set_editor_modes(obj)
-
-    def _set_editor_modes(self, obj):
+    def set_editor_modes(self, obj):
         """Numbers a link or the automatic mode writes are read-only in the editor."""
         for link, names in (("StartEdge", ("Start", "StartTangent")),
                             ("EndEdge", ("End", "EndTangent")), ("Auto", ("A", "C"))):
@@ -116,12 +91,9 @@ class TCubicSegment:
                         obj.setEditorMode(name, 1 if getattr(obj, link) else 0)
 
     # -- FreeCAD's calls -------------------------------------------------------------------
-    def onDocumentRestored(self, obj):
-        self.ensure_properties(obj)
-
     def onChanged(self, obj, prop):
         if prop in ("StartEdge", "EndEdge", "Auto"):
-            self._set_editor_modes(obj)
+            self.set_editor_modes(obj)
 
     def execute(self, obj):
         try:
@@ -169,15 +141,6 @@ class TCubicSegment:
         FreeCAD.Console.PrintError(message + "\n")
         raise ValueError(message)
 
-    # -- state saving: FreeCAD 0.20 uses __getstate__/__setstate__, 0.21 and 1.x dumps/loads
-    def dumps(self):
-        return {"Type": self.Type, "Version": PROXY_VERSION}
-
-    def loads(self, state):
-        self.Type = (state or {}).get("Type", "TCubicSegment")
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def linked_edge(obj, linked, subname):

@@ -601,3 +601,13 @@ def test_the_package_imports_without_freecad():
             "assert 'FreeCAD' not in sys.modules and 'Part' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True,
                    env={"PYTHONPATH": ROOT, "PATH": "/usr/bin:/bin"})
+
+
+def test_rotated_straight_data_is_straight_not_s_shaped():
+    """Rotated into 3-D, tangents along the chord come out of the normalisation as +-7e-18
+    rad, not 0: still straight data, not S-shaped."""
+    c, s = math.cos(0.3), math.sin(0.3)
+    with pytest.raises(InfeasibleHermite) as error:
+        tcubic.hermite((1, -2, 0.5), (c, s, 0), (1 + 2.5 * c, -2 + 2.5 * s, 0.5), (c, s, 0),
+                       a=1.0)
+    assert error.value.reason == "straight"

@@ -7,52 +7,22 @@ Mod folder (`make install`, or test_gui.py's temporary one).  Writes a JSON resu
 $FA_GUI_RESULT, default test-output/gui-analyze.json), a screenshot to docs/ and test-output/,
 and ends FreeCAD with os._exit(0 if every check passed else 1).
 """
-import json
 import os
 import sys
-import time
-import traceback
 
 import FreeCAD
 import FreeCADGui
-import Part
 from pivy import coin
 from PySide import QtCore, QtGui
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-OUTPUT = os.path.join(REPO, "test-output")
-RESULT = os.environ.get("FA_GUI_RESULT", os.path.join(OUTPUT, "gui-analyze.json"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
+from gui_harness import (OUTPUT, REPO, check, children, close_start_page, frame_from_top,
+                         marker_positions, named, on_edge, report_text, screenshot, select,
+                         settle, start, status_text, window, wavy_bspline)
+
 SCREENSHOTS = (os.path.join(REPO, "docs", "screenshot-analyze.png"),
                os.path.join(OUTPUT, "screenshot-analyze.png"))
 ANALYZE, CLEAR = "Aesthetic_AnalyzeCurvature", "Aesthetic_ClearAnalysis"
-ON_CURVE_RTOL = 1e-6   # of the edge's size: Coin stores float32 coordinates
-checks = {}
-
-
-def check(name, ok, detail=""):
-    checks[name] = {"ok": bool(ok), "detail": str(detail)}
-    FreeCAD.Console.PrintMessage(f"GUI check {'ok  ' if ok else 'FAIL'} {name}: {detail}\n")
-
-
-def settle(seconds=0.3):
-    """Let Qt deliver what is queued (repaints, Report view messages, dock layout)."""
-    end = time.time() + seconds
-    while time.time() < end:
-        QtGui.QApplication.processEvents()
-        time.sleep(0.01)
-
-
-def window():
-    return FreeCADGui.getMainWindow()
-
-
-def report_text():
-    dock = window().findChild(QtGui.QDockWidget, "Report view")
-    return dock.widget().toPlainText() if dock is not None else ""
-
-
-def status_text():
-    return window().statusBar().currentMessage()
 
 
 def overlay_node():
@@ -61,88 +31,6 @@ def overlay_node():
         if scene.getChild(index).getName() == "AestheticAnalysis":
             return scene.getChild(index)
     return None
-
-
-def children(node):
-    return [node.getChild(i) for i in range(node.getNumChildren())]
-
-
-def named(node, name):
-    return [c for c in children(node) if c.getName() == name]
-
-
-def marker_positions(group):
-    """Translations of the marker separators in a feature group of the overlay."""
-    return [tuple(c.getChild(0).translation.getValue()) for c in children(group)
-            if isinstance(c, coin.SoSeparator)]
-
-
-def on_edge(edge, point):
-    tolerance = ON_CURVE_RTOL * edge.BoundBox.DiagonalLength
-    return edge.distToShape(Part.Vertex(FreeCAD.Vector(*point)))[0] < tolerance
-
-
-def wavy_bspline():
-    """A planar B-spline interpolating points that swing up and down: curvature maxima,
-    minima and inflections, each piece long enough to read in the plots."""
-    points = [(0, 0), (15, 8), (32, 4), (45, -6), (62, -1), (80, 10), (95, 6)]
-    curve = Part.BSplineCurve()
-    curve.interpolate([FreeCAD.Vector(x, y, 0) for x, y in points])
-    return curve
-
-
-def select(document, obj, sub=""):
-    FreeCADGui.Selection.clearSelection()
-    if sub:
-        FreeCADGui.Selection.addSelection(document.Name, obj.Name, sub)
-    else:
-        FreeCADGui.Selection.addSelection(document.Name, obj.Name)
-    settle(0.1)
-
-
-def screenshot(paths):
-    """The main window with the 3D view and the panel.  Under Xvfb the GL widget does not
-    come out of QWidget.grab, so the view is rendered off screen and painted into place."""
-    settle(0.5)
-    os.makedirs(OUTPUT, exist_ok=True)
-    view = FreeCADGui.ActiveDocument.ActiveView
-    gl = [w for w in window().findChildren(QtGui.QWidget)
-          if w.metaObject().className() == "QOpenGLWidget" and w.isVisible()]
-    image = window().grab().toImage()
-    if gl:
-        ratio = image.devicePixelRatio()     # Qt scales logical pixels to the screen's DPI
-        size = gl[0].size() * ratio
-        rendered = os.path.join(OUTPUT, "view-render.png")
-        view.saveImage(rendered, size.width(), size.height(), "Current")
-        picture = QtGui.QImage(rendered)
-        picture.setDevicePixelRatio(ratio)
-        painter = QtGui.QPainter(image)
-        painter.drawImage(gl[0].mapTo(window(), QtCore.QPoint(0, 0)), picture)
-        painter.end()
-        os.remove(rendered)
-    for path in paths:
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        image.save(path)
-    return image.size()
-
-
-def frame_from_top(view, box, margin=1.15):
-    """Top view with the box filling the view's width or height (ViewFit fits a sphere, which
-    leaves a long flat curve small)."""
-    view.viewTop()
-    FreeCADGui.SendMsgToActiveView("ViewFit")
-    settle(0.2)
-    camera = view.getCameraNode()
-    width, height = view.getSize()
-    if hasattr(camera, "height"):          # orthographic, FreeCAD's default
-        camera.height.setValue(margin * max(box.YLength, box.XLength * height / width))
-
-
-def close_start_page():
-    area = window().findChild(QtGui.QMdiArea)
-    for sub in area.subWindowList() if area else []:
-        if "Start" in sub.windowTitle():
-            sub.close()
 
 
 def run():
@@ -283,21 +171,4 @@ def run():
                                    if d.objectName() == "AestheticAnalysisPanel"]) == 1)
 
 
-def main():
-    error = None
-    try:
-        run()
-    except Exception:
-        error = traceback.format_exc()
-        FreeCAD.Console.PrintError(error)
-    ok = error is None and bool(checks) and all(c["ok"] for c in checks.values())
-    os.makedirs(os.path.dirname(RESULT), exist_ok=True)
-    with open(RESULT, "w") as out:
-        json.dump({"ok": ok, "error": error, "checks": checks}, out, indent=1)
-    sys.stdout.flush()
-    os._exit(0 if ok else 1)
-
-
-# Run from the event loop, once FreeCAD has finished starting (it runs this file while
-# starting up, its start-up progress bar still showing).
-QtCore.QTimer.singleShot(0, main)
+start(run, "gui-analyze.json")

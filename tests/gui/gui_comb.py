@@ -10,12 +10,9 @@ reused (imported with its start-up timer disabled).  Writes a JSON result ($FA_G
 default test-output/gui-comb.json) and screenshots to docs/ and test-output/, then ends
 FreeCAD with os._exit(0 if every check passed else 1).
 """
-import json
 import math
 import os
 import sys
-import traceback
-from unittest import mock
 
 import numpy as np
 
@@ -25,12 +22,10 @@ import Part
 from pivy import coin
 from PySide import QtCore, QtGui
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-with mock.patch.object(QtCore.QTimer, "singleShot"):    # gui_analyze must not run itself
-    import gui_analyze as ga
-from gui_analyze import check, children, named, on_edge, settle, status_text, window
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
+import gui_harness as ga
+from gui_harness import check, children, named, on_edge, settle, status_text, task_button, window
 
-RESULT = os.environ.get("FA_GUI_RESULT", os.path.join(ga.OUTPUT, "gui-comb.json"))
 SCREENSHOTS = (os.path.join(ga.REPO, "docs", "screenshot-comb.png"),
                os.path.join(ga.OUTPUT, "screenshot-comb.png"))
 COMB = "Aesthetic_CurvatureComb"
@@ -108,14 +103,6 @@ def colour_misses(node, wanted):
     _, colours = drawn_teeth(node)
     pairs = [(c, w) for c, w in zip(colours, wanted) if w is not None]
     return len(pairs), max((float(np.abs(c - w).max()) for c, w in pairs), default=math.inf)
-
-
-def task_button(which):
-    for box in window().findChildren(QtGui.QDialogButtonBox):
-        button = box.button(which)
-        if button is not None and button.isVisible():
-            return button
-    return None
 
 
 def panel_form():
@@ -393,19 +380,4 @@ def _marker_shape(markers, kind):
     return None
 
 
-def main():
-    error = None
-    try:
-        run()
-    except Exception:
-        error = traceback.format_exc()
-        FreeCAD.Console.PrintError(error)
-    ok = error is None and bool(ga.checks) and all(c["ok"] for c in ga.checks.values())
-    os.makedirs(os.path.dirname(RESULT), exist_ok=True)
-    with open(RESULT, "w") as out:
-        json.dump({"ok": ok, "error": error, "checks": ga.checks}, out, indent=1)
-    sys.stdout.flush()
-    os._exit(0 if ok else 1)
-
-
-QtCore.QTimer.singleShot(0, main)
+ga.start(run, "gui-comb.json")

@@ -8,69 +8,24 @@ the G1 data (OCC), presses OK, undoes it in one step, cancels a second one, and 
 maps.  Writes a JSON result ($FA_GUI_RESULT, default test-output/gui-tcubic.json) and
 screenshots to docs/ and test-output/, then ends FreeCAD with os._exit(0 if all passed else 1).
 """
-import json
 import math
 import os
 import sys
-import time
-import traceback
 
 import FreeCAD
 import FreeCADGui
 import Part
 from PySide import QtCore, QtGui
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-OUTPUT = os.path.join(REPO, "test-output")
-RESULT = os.environ.get("FA_GUI_RESULT", os.path.join(OUTPUT, "gui-tcubic.json"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
+from gui_harness import (OUTPUT, REPO, check, close_start_page, frame_from_top, screenshot,
+                         settle, start, task_button, window)
+
 SCREENSHOTS = {name: (os.path.join(REPO, "docs", name), os.path.join(OUTPUT, name))
                for name in ("screenshot-tcubic.png", "screenshot-tcubic-maps.png")}
 SEGMENT, MAPS = "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps"
 G1_RTOL = 1e-9
 V = FreeCAD.Vector
-checks = {}
-
-
-def check(name, ok, detail=""):
-    checks[name] = {"ok": bool(ok), "detail": str(detail)}
-    FreeCAD.Console.PrintMessage(f"GUI check {'ok  ' if ok else 'FAIL'} {name}: {detail}\n")
-
-
-def settle(seconds=0.3):
-    end = time.time() + seconds
-    while time.time() < end:
-        QtGui.QApplication.processEvents()
-        time.sleep(0.01)
-
-
-def window():
-    return FreeCADGui.getMainWindow()
-
-
-def screenshot(paths):
-    """The main window, with the 3D view rendered off screen and painted into place (under
-    Xvfb the GL widget does not come out of QWidget.grab)."""
-    settle(0.5)
-    image = window().grab().toImage()
-    gl = [w for w in window().findChildren(QtGui.QWidget)
-          if w.metaObject().className() == "QOpenGLWidget" and w.isVisible()]
-    if gl:
-        ratio = image.devicePixelRatio()
-        size = gl[0].size() * ratio
-        rendered = os.path.join(OUTPUT, "view-render-tcubic.png")
-        os.makedirs(OUTPUT, exist_ok=True)
-        FreeCADGui.ActiveDocument.ActiveView.saveImage(rendered, size.width(), size.height(),
-                                                       "Current")
-        picture = QtGui.QImage(rendered)
-        picture.setDevicePixelRatio(ratio)
-        painter = QtGui.QPainter(image)
-        painter.drawImage(gl[0].mapTo(window(), QtCore.QPoint(0, 0)), picture)
-        painter.end()
-        os.remove(rendered)
-    for path in paths:
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        image.save(path)
-    return all(os.path.getsize(p) > 50000 for p in paths)
 
 
 def g1_error(obj, p0, t0, p1, t1):
@@ -117,33 +72,6 @@ def segments(document):
             if getattr(getattr(o, "Proxy", None), "Type", None) == "TCubicSegment"]
 
 
-def task_button(which):
-    """The visible OK or Cancel button of the task dialog."""
-    for box in window().findChildren(QtGui.QDialogButtonBox):
-        button = box.button(which)
-        if button is not None and button.isVisible():
-            return button
-    return None
-
-
-def frame_from_top(box, margin=1.3):
-    view = FreeCADGui.ActiveDocument.ActiveView
-    view.viewTop()
-    FreeCADGui.SendMsgToActiveView("ViewFit")
-    settle(0.2)
-    camera = view.getCameraNode()
-    width, height = view.getSize()
-    if hasattr(camera, "height"):
-        camera.height.setValue(margin * max(box.YLength, box.XLength * height / width))
-
-
-def close_start_page():
-    area = window().findChild(QtGui.QMdiArea)
-    for sub in area.subWindowList() if area else []:
-        if "Start" in sub.windowTitle():
-            sub.close()
-
-
 def run():
     from freecad_aesthetic.core.colours import aesthetic_colours
     from freecad_aesthetic.gui import tcubic_panel
@@ -163,7 +91,8 @@ def run():
     u0, u1 = arc.Shape.Edge1.LastParameter, line.Shape.Edge1.FirstParameter
     p0, t0 = arc.Shape.Edge1.valueAt(u0), arc.Shape.Edge1.derivative1At(u0)
     p1, t1 = line.Shape.Edge1.valueAt(u1), line.Shape.Edge1.derivative1At(u1)
-    frame_from_top(arc.Shape.BoundBox.united(line.Shape.BoundBox))
+    frame_from_top(FreeCADGui.ActiveDocument.ActiveView,
+                   arc.Shape.BoundBox.united(line.Shape.BoundBox), margin=1.3)
 
     # Nothing fitting selected: a message, no object, no dialog.
     FreeCADGui.Selection.clearSelection()
@@ -241,7 +170,8 @@ def run():
           and obj.Shape.Edge1.Curve.getPoles() != poles_before
           and g1_error(obj, p0, t0, p1, t1) < G1_RTOL, g1_error(obj, p0, t0, p1, t1))
     check("a slider: the plot follows", f"a = {obj.A:.3g}" in axes.get_title(), axes.get_title())
-    check("panel screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic.png"]))
+    check("panel screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic.png"])
+          and all(os.path.getsize(p) > 50000 for p in SCREENSHOTS["screenshot-tcubic.png"]))
     a_slider.setValue(tcubic_panel._a_to_slider(1.2))
     settle(0.6)
     check("infeasible a: red lamp, message, empty shape", tcubic_panel.LAMP[False]
@@ -351,23 +281,9 @@ def run():
           f"{len(dots)} dots, largest miss {max(misses, default=None)}")
     check("right map drawn", len(right.images) == 1)
     dock.show_family(obj.A, obj.C, tuple(obj.TRange))
-    check("maps screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-maps.png"]))
+    check("maps screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-maps.png"])
+          and all(os.path.getsize(p) > 50000 for p in SCREENSHOTS["screenshot-tcubic-maps.png"]))
     check("no modal dialog at the end", QtGui.QApplication.activeModalWidget() is None)
 
 
-def main():
-    error = None
-    try:
-        run()
-    except Exception:
-        error = traceback.format_exc()
-        FreeCAD.Console.PrintError(error)
-    ok = error is None and bool(checks) and all(c["ok"] for c in checks.values())
-    os.makedirs(os.path.dirname(RESULT), exist_ok=True)
-    with open(RESULT, "w") as out:
-        json.dump({"ok": ok, "error": error, "checks": checks}, out, indent=1)
-    sys.stdout.flush()
-    os._exit(0 if ok else 1)
-
-
-QtCore.QTimer.singleShot(0, main)
+start(run, "gui-tcubic.json")

@@ -1,4 +1,5 @@
-"""Runs gui_analyze.py in FreeCAD's GUI under Xvfb and asserts on its JSON result.
+"""Runs gui_analyze.py in FreeCAD's GUI under Xvfb and asserts on its JSON result; its
+run_gui_script runs the other GUI scripts too.
 
 FreeCAD gets a temporary user folder whose Mod folder links to this repository, so the test
 loads the workbench the way an installed one is loaded, without touching the user's profile.
@@ -18,8 +19,9 @@ SCRIPT = os.path.join(HERE, "gui_analyze.py")
 TIMEOUT = 240
 
 
-@pytest.fixture(scope="module")
-def gui_result(tmp_path_factory):
+def run_gui_script(script, tmp_path_factory):
+    """Runs a GUI script (tests/gui/gui_*.py) in FreeCAD under Xvfb; its JSON result, with
+    FreeCAD's output and exit code added."""
     missing = [tool for tool in ("xvfb-run", "freecad") if shutil.which(tool) is None]
     assert not missing, f"the GUI test needs {' and '.join(missing)} on PATH"
     home = tmp_path_factory.mktemp("freecad-home")
@@ -29,7 +31,7 @@ def gui_result(tmp_path_factory):
     env = dict(os.environ, FREECAD_USER_HOME=str(home), FREECAD_USER_DATA=str(home),
                FREECAD_USER_TEMP=str(home), FA_GUI_RESULT=str(result),
                QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox")
-    command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", SCRIPT]
+    command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", script]
     # A session of its own: on a timeout the whole group (xvfb-run, Xvfb, FreeCAD) goes.
     process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, text=True, start_new_session=True)
@@ -43,6 +45,11 @@ def gui_result(tmp_path_factory):
     data = json.loads(result.read_text())
     data["output"], data["returncode"] = output, process.returncode
     return data
+
+
+@pytest.fixture(scope="module")
+def gui_result(tmp_path_factory):
+    return run_gui_script(SCRIPT, tmp_path_factory)
 
 
 def test_gui_script_ran_without_error(gui_result):

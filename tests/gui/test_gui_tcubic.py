@@ -1,6 +1,5 @@
 """Runs gui_tcubic.py in FreeCAD's GUI under Xvfb with test_gui.py's runner."""
 import os
-from unittest import mock
 
 import pytest
 
@@ -11,9 +10,7 @@ SCRIPT = os.path.join(test_gui.HERE, "gui_tcubic.py")
 
 @pytest.fixture(scope="module")
 def tcubic_result(tmp_path_factory):
-    # test_gui's fixture, called as the plain function it wraps, on this script.
-    with mock.patch.object(test_gui, "SCRIPT", SCRIPT):
-        return test_gui.gui_result.__wrapped__(tmp_path_factory)
+    return test_gui.run_gui_script(SCRIPT, tmp_path_factory)
 
 
 def test_tcubic_gui(tcubic_result):
