@@ -4,9 +4,17 @@
 - the T-cubic of paper 000 in closed form, and its exact Bezier segments;
 - a check of a CurvatureReport against any independent |kappa| (finite differences, OCC);
 - hypothesis strategies for random B-splines in OCC's layout (knots + multiplicities).
+- run_fresh: a script in a fresh freecadcmd with this workbench installed in its profile.
 """
+import json
+import os
+import subprocess
+import textwrap
+
 import numpy as np
 from hypothesis import strategies as st
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 # -- an independent NURBS evaluator ------------------------------------------------------------
@@ -252,3 +260,19 @@ def bspline_specs(draw, defects=REGULAR + DEGENERATE, max_degree=7, max_spans=4)
         weights = draw(st.lists(st.floats(0.1, 10.0), min_size=count, max_size=count))
     return dict(degree=degree, knots=[float(k) for k in knots], mults=mults, poles=poles,
                 weights=weights, periodic=periodic)
+
+
+def run_fresh(script, tmp_path):
+    """Run `script` in a fresh freecadcmd whose user profile (FREECAD_USER_HOME) holds only this
+    workbench as an installed addon: FreeCAD restores Python objects only from the modules of
+    addons.  The script writes its findings as JSON to the path in RESULT."""
+    home = tmp_path / "home"
+    (home / "Mod").mkdir(parents=True)
+    (home / "Mod" / "freecad-aesthetic").symlink_to(REPO)
+    result = tmp_path / "result.json"
+    path = tmp_path / "fresh.py"
+    path.write_text(f"RESULT = {str(result)!r}\n" + textwrap.dedent(script))
+    run = subprocess.run(["freecadcmd", str(path)], capture_output=True, text=True, timeout=120,
+                         env=dict(os.environ, FREECAD_USER_HOME=str(home)))
+    assert result.exists(), run.stdout[-3000:] + run.stderr[-3000:]
+    return json.loads(result.read_text())

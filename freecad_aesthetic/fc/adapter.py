@@ -128,6 +128,10 @@ def edges_of(obj, subnames=None):
     for sub in subnames:
         if not sub.startswith("Edge"):
             raise ValueError(f"{obj.Label}.{sub} is not an edge: select edges or whole objects")
+        index = sub[len("Edge"):]
+        if not index.isdigit() or not 1 <= int(index) <= len(shape.Edges):
+            raise ValueError(f"{obj.Label}.{sub} does not exist ({obj.Label} has "
+                             f"{len(shape.Edges)} edges): did its shape change?")
         result.append((f"{obj.Label}.{sub}", shape.getElement(sub)))
     return result
 

@@ -158,12 +158,7 @@ def source_edges(comb):
         names = [name for name in subnames if name]
         to_comb = comb_frame.multiply(container_placement(linked))
         for name in names or [None]:
-            try:
-                found = edges_of(linked, [name] if name else None)
-            except Part.OCCError as error:     # an index past the shape's edges
-                raise ValueError(f"{linked.Label}.{name} does not exist ({error}): did the "
-                                 "source's shape change?") from None
-            for _, edge in found:
+            for _, edge in edges_of(linked, [name] if name else None):
                 if edge.Degenerated:
                     continue
                 if not to_comb.isIdentity():

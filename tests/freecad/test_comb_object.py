@@ -9,7 +9,6 @@ import math
 import os
 import subprocess
 import sys
-import textwrap
 
 import FreeCAD
 import numpy as np
@@ -19,7 +18,7 @@ import pytest
 import freecad_aesthetic as fa
 from freecad_aesthetic.core.comb import AUTO_FRACTION
 from freecad_aesthetic.objects.comb import CurvatureComb, tooth_colours
-from helpers import tcubic_bezier
+from helpers import run_fresh, tcubic_bezier
 
 V = FreeCAD.Vector
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -311,22 +310,6 @@ def test_make_comb_rejects_unknown_settings(doc):
 
 
 # -- saving ---------------------------------------------------------------------------------------
-def run_fresh(script, tmp_path):
-    """Run `script` in a fresh freecadcmd whose user profile (FREECAD_USER_HOME) holds only this
-    workbench as an installed addon: FreeCAD restores Python objects only from the modules of
-    addons.  The script writes its findings as JSON to the path in RESULT."""
-    home = tmp_path / "home"
-    (home / "Mod").mkdir(parents=True)
-    (home / "Mod" / "freecad-aesthetic").symlink_to(ROOT)
-    result = tmp_path / "result.json"
-    path = tmp_path / "fresh.py"
-    path.write_text(f"RESULT = {str(result)!r}\n" + textwrap.dedent(script))
-    run = subprocess.run(["freecadcmd", str(path)], capture_output=True, text=True, timeout=120,
-                         env=dict(os.environ, FREECAD_USER_HOME=str(home)))
-    assert result.exists(), run.stdout[-3000:] + run.stderr[-3000:]
-    return json.loads(result.read_text())
-
-
 def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
     source = feature(doc, "Source", wave())
     comb = fa.make_comb(source, mode="logarithmic", per_span=12)

@@ -6,11 +6,7 @@ kappa = 18 a (t^2 + 1) / |r'|^3 (written out here) at the object's TRange.  Link
 follow their edges, infeasible data must leave an invalid object with an empty Shape, and the
 object must survive a save and a reopen in a fresh process.
 """
-import json
 import math
-import os
-import subprocess
-import sys
 
 import FreeCAD
 import Part
@@ -18,10 +14,10 @@ import pytest
 
 import freecad_aesthetic as fa
 from freecad_aesthetic.objects.tcubic_segment import make_tcubic_segment
+from helpers import run_fresh
 
 V = FreeCAD.Vector
 TOL = 1e-9
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 @pytest.fixture
@@ -196,23 +192,6 @@ def test_auto_writes_a_and_c(doc):
     assert_meets(obj, *data)
 
 
-SAVED_CHECK = """
-import json, sys
-sys.path.insert(0, {repo!r})
-sys.path.append({lib!r})
-import FreeCAD
-doc = FreeCAD.openDocument({path!r})
-seg = doc.getObject("TCubicSegment")
-before = list(seg.Shape.Edge1.Curve.getPoles())
-doc.getObject("Line").Placement.Base = FreeCAD.Vector(0, 0.5, 0)
-doc.recompute()
-print(json.dumps({{"type": seg.Proxy.Type, "properties": seg.PropertiesList,
-                   "target": seg.TargetAlpha, "valid": seg.isValid(),
-                   "end": list(seg.End), "poles_before": [list(p) for p in before],
-                   "pole_after": list(seg.Shape.Edge1.Curve.getPole(4))}}))
-"""
-
-
 def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
     arc, line = edge_objects(doc)
     obj = make_tcubic_segment((arc, "Edge1", "Last"), (line, "Edge1", "First"), a=0.9)
@@ -222,12 +201,20 @@ def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
     obj.removeProperty("UseTargetAlpha")
     path = str(tmp_path / "tcubic.FCStd")
     doc.saveAs(path)
-    from freecad_paths import freecad_lib
-    script = SAVED_CHECK.format(repo=REPO, lib=freecad_lib(), path=path)
-    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                         timeout=120)
-    assert run.returncode == 0, run.stderr
-    result = json.loads(run.stdout.strip().splitlines()[-1])
+    result = run_fresh(f"""
+        import json
+        import FreeCAD
+        doc = FreeCAD.openDocument({path!r})
+        seg = doc.getObject("TCubicSegment")
+        before = list(seg.Shape.Edge1.Curve.getPoles())
+        doc.getObject("Line").Placement.Base = FreeCAD.Vector(0, 0.5, 0)
+        doc.recompute()
+        with open(RESULT, "w") as out:
+            json.dump({{"type": seg.Proxy.Type, "properties": seg.PropertiesList,
+                       "target": seg.TargetAlpha, "valid": seg.isValid(),
+                       "end": list(seg.End), "poles_before": [list(p) for p in before],
+                       "pole_after": list(seg.Shape.Edge1.Curve.getPole(4))}}, out)
+        """, tmp_path)
     assert result["type"] == "TCubicSegment" and result["valid"]
     assert {"TargetAlpha", "UseTargetAlpha"} <= set(result["properties"])
     assert result["target"] == 0.5
