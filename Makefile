@@ -8,7 +8,7 @@ OUT      ?= $(CURDIR)/demo-output
 MOD_DIR   = $(shell $(PYTHON) tests/freecad_paths.py mod-dir)
 LINK      = $(MOD_DIR)/freecad-aesthetic
 
-.PHONY: deps install uninstall demo test test-core test-freecad test-gui bench
+.PHONY: deps install uninstall demo test test-core test-freecad test-gui screenshots bench
 
 deps:
 	@if command -v freecadcmd >/dev/null && command -v xvfb-run >/dev/null && command -v xauth >/dev/null \
@@ -38,5 +38,16 @@ test: install
 test-core:
 	$(PYTHON) -m pytest -q -p no:cacheprovider tests/core
 
+test-freecad: install
+	$(PYTHON) -m pytest -q -p no:cacheprovider tests/freecad
+
+test-gui: install
+	$(PYTHON) -m pytest -q -p no:cacheprovider tests/gui
+
+# The GUI tests write their screenshots to test-output/; this refreshes the README's.
+screenshots: test-gui
+	cp test-output/screenshot-*.png docs/
+
 bench: install
 	$(PYTHON) bench/bench_analyze.py
+	$(PYTHON) bench/bench_comb.py

@@ -22,6 +22,8 @@ from .core import CurvatureReport, analyze_nurbs
 from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
+__all__ = ["analyze", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
+           "make_tcubic_segment", "InfeasibleHermite"]
 
 
 def analyze(edge, name=None):
@@ -54,11 +56,11 @@ def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     return solve(p0, t0, p1, t1, a=a, c=c, alpha=alpha)
 
 
-def make_tcubic_segment(start, end, start_tangent=None, end_tangent=None, a=1.0, c=0.0,
+def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1.0, c=0.0,
                         auto=False, alpha=None, document=None, name="TCubicSegment"):
     """A parametric TCubicSegment document object, recomputed.  start, end: (object, "EdgeN",
     "First" | "Last") for a vertex of an edge (the tangent continues the edge), or a point
     with start_tangent / end_tangent; see freecad_aesthetic.objects.tcubic_segment."""
     from .objects.tcubic_segment import make_tcubic_segment as make
-    return make(start, end, start_tangent, end_tangent, a=a, c=c, auto=auto, alpha=alpha,
-                document=document, name=name)
+    return make(start, end, start_tangent=start_tangent, end_tangent=end_tangent, a=a, c=c,
+                auto=auto, alpha=alpha, document=document, name=name)

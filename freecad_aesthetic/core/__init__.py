@@ -2,3 +2,6 @@
 from .nurbs import NurbsCurve, plane_normal
 from .curvature import CurvatureField
 from .report import CurvatureReport, Discontinuity, Extremum, Piece, analyze_nurbs
+
+__all__ = ["NurbsCurve", "plane_normal", "CurvatureField", "CurvatureReport", "Discontinuity",
+           "Extremum", "Piece", "analyze_nurbs"]

@@ -64,19 +64,6 @@ def derivative(a):
     return n * (a[1:] - a[:-1])
 
 
-def cross2(a, b):
-    return add(multiply(a[..., 0], b[..., 1]), -multiply(a[..., 1], b[..., 0]))
-
-
-def cross3(a, b):
-    return np.stack([add(multiply(a[..., i], b[..., j]), -multiply(a[..., j], b[..., i]))
-                     for i, j in ((1, 2), (2, 0), (0, 1))], axis=-1)
-
-
-def dot(a, b):
-    return add(*(multiply(a[..., i], b[..., i]) for i in range(a.shape[-1])))
-
-
 def split(b, t=0.5):
     """de Casteljau: (left, right) coefficients on [0, t] and [t, 1], each rescaled to [0, 1]."""
     n = b.shape[0] - 1

@@ -100,6 +100,9 @@ class CurvatureField:
             local = poles
         else:
             self.normal = plane_normal(poles) if normal is None else _unit(normal)
+            if normal is not None and np.ptp(poles @ self.normal) > 1e-9 * self.size:
+                raise ValueError("the curve does not lie in a plane with the given normal: "
+                                 "pass normal=None to find its plane, or analyse it as 3-D")
             if self.normal is None:
                 local = poles
             else:
@@ -338,11 +341,6 @@ class CurvatureField:
         i = np.floor(start).astype(int)
         tau = (start - i)[..., None] + width[..., None] * _gauss_x
         return self._cut_arc[j] + width * (self._speed_at(i[..., None], tau) @ _gauss_w)
-
-    def tangent(self, v):
-        """Unit tangent in the local (plane or space) frame."""
-        r1 = self._derivatives(*self._locate_spans(v), 1)[1]
-        return r1 / np.linalg.norm(r1, axis=-1, keepdims=True)
 
     # -- exact features ----------------------------------------------------------------------
     def _roots(self, poly, bound, keep, step):

@@ -47,15 +47,9 @@ def alpha_and_lcg_points(field, v):
     return (_alpha(field, v, g, g1, h), *_lcg(kappa, g, speed))
 
 
-def fit_line(x, y):
-    """Least-squares line y = slope x + intercept: (slope, intercept, R^2, max |residual|)."""
-    if np.size(x) == 0:
-        return (np.nan,) * 4
-    return tuple(float(c[0]) for c in fit_lines(x, y, [0]))
-
-
 def fit_lines(x, y, starts):
-    """fit_line on each segment x[starts[k]:starts[k + 1]] (the last one runs to the end;
+    """Least-squares lines y = slope x + intercept, one on each segment
+    x[starts[k]:starts[k + 1]] (the last one runs to the end;
     none empty): arrays (slope, intercept, R^2, max |residual|), nan where a segment has
     fewer than 3 finite points or no spread in x."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)

@@ -45,8 +45,10 @@ class NurbsCurve:
         if knots[-self.degree - 1] <= knots[self.degree]:
             raise ValueError("the knot vector leaves no parameter range: "
                              f"knots[{self.degree}] == knots[{-self.degree - 1}]")
-        self.knots, self.poles, self.weights = knots, poles, weights
         self.rational = bool(np.ptp(weights) > 1e-14 * weights.max())
+        if not self.rational:
+            weights = np.ones(len(poles))   # equal weights cancel: the same curve, polynomial
+        self.knots, self.poles, self.weights = knots, poles, weights
 
     @classmethod
     def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,

@@ -122,8 +122,8 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         return np.asarray(points).reshape(-1, 3) @ matrix[:3, :3].T + matrix[:3, 3]
 
     def _size(self):
-        shape = self.Object.Shape
-        return max(shape.BoundBox.DiagonalLength, 1e-9) if not shape.isNull() else 1.0
+        box = self.Object.Shape.BoundBox     # invalid for an empty comb (a straight source)
+        return max(box.DiagonalLength, 1e-9) if box.isValid() else 1.0
 
     def _draw_geometry(self):
         shape = self.Object.Shape

@@ -161,8 +161,12 @@ class ViewProviderTCubicSegment(PanelViewProvider):
 
     def open_panel(self, vobj):
         from .tcubic_panel import TCubicTaskPanel
+        if FreeCADGui.Control.activeDialog():
+            tell("T-cubic segment: close the open task panel first.", warning=True)
+            return False
+        panel = TCubicTaskPanel(vobj.Object)    # before the transaction: it may not open
         vobj.Object.Document.openTransaction("Edit T-cubic segment")
-        FreeCADGui.Control.showDialog(TCubicTaskPanel(vobj.Object))
+        FreeCADGui.Control.showDialog(panel)
         return True
 
 

@@ -28,8 +28,8 @@ try:
 except ImportError:      # matplotlib < 3.5
     from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
 
-A_RANGE = (0.1, 10.0)          # the a slider is logarithmic over it
-C_RANGE = (-3.0, 3.0)
+A_RANGE = (0.05, 20.0)         # the a slider is logarithmic over it; both ranges hold
+C_RANGE = (-5.0, 5.0)          # what the automatic mode finds (core tcubic A_SEARCH, C_SEARCH)
 SLIDER_STEPS = 1000
 PREVIEW_DELAY_MS = 40          # a dragged slider recomputes once per pause, not per pixel
 PANEL_WIDTH = 420             # the lamp's message and the plot need it
@@ -259,7 +259,11 @@ class TCubicTaskPanel:
         self.lamp.setToolTip("feasible" if obj.Feasible else "no segment")
         self.message.setText(("<b>Feasible.</b> " if obj.Feasible else "<b>No segment:</b> ")
                              + obj.Status)
-        draw_region(self.axes, obj.A, obj.C, tangent_intersection(obj), obj.Feasible)
+        if obj.A > 0:
+            draw_region(self.axes, obj.A, obj.C, tangent_intersection(obj), obj.Feasible)
+        else:                     # typed into the property editor: no family, no region
+            self.axes.clear()
+            self.axes.set_title("no region: the stretch a must be > 0", fontsize=9)
         self.canvas.draw_idle()
 
     # -- Gui.Control's calls ----------------------------------------------------------------

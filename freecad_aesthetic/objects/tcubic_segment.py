@@ -184,7 +184,7 @@ def _end_link(end):
     return (linked, [subname]), which
 
 
-def make_tcubic_segment(start, end, start_tangent=None, end_tangent=None, a=1.0, c=0.0,
+def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1.0, c=0.0,
                         auto=False, alpha=None, document=None, name="TCubicSegment"):
     """A TCubicSegment, recomputed; returns the object (an invalid one, with the reason in
     its Status, where no segment fits).

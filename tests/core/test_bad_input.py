@@ -63,3 +63,21 @@ def test_outside_the_parameter_range():
     report = analyze_nurbs(3, KNOTS, POLES)
     with pytest.raises(ValueError, match="outside the curve's range"):
         report.curvature(1.5)
+
+
+def test_equal_weights_are_the_polynomial_curve():
+    """Equal weights cancel in X / W: the curve, its curvature and length are those of the
+    unit-weight curve (weights 2 once halved the curvature and doubled the length)."""
+    poles = [(0, 0), (1, 2), (3, 2), (4, 0)]
+    knots = [0, 0, 0, 0, 1, 1, 1, 1]
+    plain = analyze_nurbs(3, knots, poles)
+    weighted = analyze_nurbs(3, knots, poles, weights=[2.0] * 4)
+    u = np.linspace(0, 1, 7)
+    assert weighted.curvature(u) == pytest.approx(plain.curvature(u), rel=1e-12)
+    assert weighted.length == pytest.approx(plain.length, rel=1e-12)
+
+
+def test_a_given_normal_must_be_the_curve_plane():
+    poles = [(0, 0, 0), (1, 2, 0), (3, 2, 1), (4, 0, 0)]
+    with pytest.raises(ValueError, match="does not lie in a plane"):
+        analyze_nurbs(3, [0, 0, 0, 0, 1, 1, 1, 1], poles, normal=(0, 0, 1))

@@ -73,7 +73,8 @@ def edge_objects(doc):
 
 def test_numeric_ends(doc):
     data = V(1, 2, 3), V(1, 1, 0), V(11, 2, 3), V(1, -0.3, 0)
-    obj = make_tcubic_segment(data[0], data[2], data[1], data[3], a=0.9, c=0.1)
+    obj = make_tcubic_segment(data[0], data[2], start_tangent=data[1], end_tangent=data[3],
+                              a=0.9, c=0.1)
     assert_meets(obj, *data)
     assert obj.Solutions >= 1 and len(obj.AlphaRange) == 2 and "a = 0.9" in obj.Status
 
@@ -82,7 +83,8 @@ def test_placed_3d_data(doc):
     place = FreeCAD.Placement(V(10, -4, 7), FreeCAD.Rotation(V(1, 2, 3), 50))
     p0, p1 = place.multVec(V(0, 0, 0)), place.multVec(V(3, 0, 0))
     t0, t1 = place.Rotation.multVec(V(1, 0.2, 0)), place.Rotation.multVec(V(1, -0.6, 0))
-    assert_meets(make_tcubic_segment(p0, p1, t0, t1, a=0.9), p0, t0, p1, t1)
+    assert_meets(make_tcubic_segment(p0, p1, start_tangent=t0, end_tangent=t1, a=0.9),
+                 p0, t0, p1, t1)
 
 
 def test_linked_ends_continue_the_edges(doc):
@@ -153,7 +155,8 @@ def test_source_inside_a_moved_container(doc):
 
 
 def test_infeasible_data_clears_the_shape(doc):
-    obj = make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), V(1, 1, 0), V(1, -0.3, 0))
+    obj = make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), start_tangent=V(1, 1, 0),
+                              end_tangent=V(1, -0.3, 0))
     assert obj.isValid() and not obj.Shape.isNull()
     obj.EndTangent = V(1, 0.3, 0)          # S-shaped: needs an inflection
     doc.recompute()
@@ -168,7 +171,8 @@ def test_infeasible_data_clears_the_shape(doc):
 def test_outside_the_region_for_this_a(doc):
     """Tangent lines meeting at (p, q) = (0.3, 0.55): outside eq. (8) (a = 1), inside the
     region for a = sqrt(6) / 3."""
-    obj = make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), V(0.3, 0.55, 0), V(0.7, -0.55, 0), a=1.0)
+    obj = make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), start_tangent=V(0.3, 0.55, 0),
+                              end_tangent=V(0.7, -0.55, 0), a=1.0)
     assert not obj.isValid() and "outside the region" in obj.Status
     obj.A = math.sqrt(6) / 3
     doc.recompute()
@@ -176,7 +180,8 @@ def test_outside_the_region_for_this_a(doc):
 
 
 def test_bad_data_and_broken_links(doc):
-    obj = make_tcubic_segment(V(0, 0, 0), V(0, 0, 0), V(1, 1, 0), V(1, -0.3, 0))
+    obj = make_tcubic_segment(V(0, 0, 0), V(0, 0, 0), start_tangent=V(1, 1, 0),
+                              end_tangent=V(1, -0.3, 0))
     assert not obj.isValid() and obj.Status.startswith("bad data") and "coincide" in obj.Status
     box = doc.addObject("Part::Box", "Box")
     doc.recompute()
@@ -187,7 +192,8 @@ def test_bad_data_and_broken_links(doc):
 
 def test_auto_writes_a_and_c(doc):
     data = V(0, 0, 0), V(1, 1, 0), V(1, 0, 0), V(1, -0.3, 0)
-    obj = make_tcubic_segment(data[0], data[2], data[1], data[3], auto=True)
+    obj = make_tcubic_segment(data[0], data[2], start_tangent=data[1], end_tangent=data[3],
+                              auto=True)
     assert obj.A != 1.0 and obj.getEditorMode("A") == ["ReadOnly"]
     assert_meets(obj, *data)
 

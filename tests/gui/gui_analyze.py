@@ -4,7 +4,7 @@
 
 (as root with QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox).  The workbench must be in FreeCAD's
 Mod folder (`make install`, or test_gui.py's temporary one).  Writes a JSON result (path in
-$FA_GUI_RESULT, default test-output/gui-analyze.json), a screenshot to docs/ and test-output/,
+$FA_GUI_RESULT, default test-output/gui-analyze.json), a screenshot to test-output/,
 and ends FreeCAD with os._exit(0 if every check passed else 1).
 """
 import os
@@ -16,12 +16,11 @@ from pivy import coin
 from PySide import QtCore, QtGui
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
-from gui_harness import (OUTPUT, REPO, check, children, close_start_page, frame_from_top,
+from gui_harness import (OUTPUT, check, children, close_start_page, frame_from_top,
                          marker_positions, named, on_edge, report_text, screenshot, select,
                          settle, start, status_text, window, wavy_bspline)
 
-SCREENSHOTS = (os.path.join(REPO, "docs", "screenshot-analyze.png"),
-               os.path.join(OUTPUT, "screenshot-analyze.png"))
+SCREENSHOTS = (os.path.join(OUTPUT, "screenshot-analyze.png"),)   # `make screenshots`: docs/
 ANALYZE, CLEAR = "Aesthetic_AnalyzeCurvature", "Aesthetic_ClearAnalysis"
 
 

@@ -7,7 +7,7 @@ Selects a wavy B-spline's edge, runs the command, checks the comb's teeth agains
 colours in the scene graph against the analysis and the colour scheme, moves the scale slider,
 presses OK, undoes the comb in one step, and cancels an edit.  gui_analyze.py's helpers are
 reused (imported with its start-up timer disabled).  Writes a JSON result ($FA_GUI_RESULT,
-default test-output/gui-comb.json) and screenshots to docs/ and test-output/, then ends
+default test-output/gui-comb.json) and screenshots to test-output/, then ends
 FreeCAD with os._exit(0 if every check passed else 1).
 """
 import math
@@ -26,8 +26,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs 
 import gui_harness as ga
 from gui_harness import check, children, named, on_edge, settle, status_text, task_button, window
 
-SCREENSHOTS = (os.path.join(ga.REPO, "docs", "screenshot-comb.png"),
-               os.path.join(ga.OUTPUT, "screenshot-comb.png"))
+SCREENSHOTS = (os.path.join(ga.OUTPUT, "screenshot-comb.png"),)   # `make screenshots`: docs/
 COMB = "Aesthetic_CurvatureComb"
 SCALE_RTOL = 1e-6        # tooth length / OCC curvature against Scale
 COIN_RTOL = 1e-6         # Coin stores float32 coordinates and colours

@@ -6,7 +6,7 @@ pytest (test_gui_tcubic.py does, as test_gui.py runs gui_analyze.py):
 Picks two edge ends, runs the command, moves the a slider, checks the object follows and meets
 the G1 data (OCC), presses OK, undoes it in one step, cancels a second one, and draws the
 maps.  Writes a JSON result ($FA_GUI_RESULT, default test-output/gui-tcubic.json) and
-screenshots to docs/ and test-output/, then ends FreeCAD with os._exit(0 if all passed else 1).
+screenshots to test-output/, then ends FreeCAD with os._exit(0 if all passed else 1).
 """
 import math
 import os
@@ -18,10 +18,10 @@ import Part
 from PySide import QtCore, QtGui
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
-from gui_harness import (OUTPUT, REPO, check, close_start_page, frame_from_top, screenshot,
+from gui_harness import (OUTPUT, check, close_start_page, frame_from_top, screenshot,
                          settle, start, task_button, window)
 
-SCREENSHOTS = {name: (os.path.join(REPO, "docs", name), os.path.join(OUTPUT, name))
+SCREENSHOTS = {name: (os.path.join(OUTPUT, name),)      # `make screenshots` copies them to docs/
                for name in ("screenshot-tcubic.png", "screenshot-tcubic-maps.png")}
 SEGMENT, MAPS = "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps"
 G1_RTOL = 1e-9
