@@ -14,6 +14,9 @@ The macro API::
     seg = fa.make_tcubic_segment((obj1, "Edge1", "Last"), (obj2, "Edge1", "First"))
     seg = fa.make_tcubic_segment(p0, p1, start_tangent=t0, end_tangent=t1, a=0.9)
                                     # parametric TCubicSegment document object
+    seg = fa.lac_hermite(p0, t0, p1, t1, alpha)   # log-aesthetic G1 segment, any alpha
+    seg.curve, seg.alpha, seg.errors               # non-rational B-spline, achieved errors
+    fa.lac_feasible(p0, t0, p1, t1, alpha)        # -> bool
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
 Everything here runs headless; nothing imports the GUI.
@@ -23,7 +26,7 @@ from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
 __all__ = ["analyze", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
-           "make_tcubic_segment", "InfeasibleHermite"]
+           "make_tcubic_segment", "lac_hermite", "lac_feasible", "InfeasibleHermite"]
 
 
 def analyze(edge, name=None):
@@ -64,3 +67,20 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
     from .objects.tcubic_segment import make_tcubic_segment as make
     return make(start, end, start_tangent=start_tangent, end_tangent=end_tangent, a=a, c=c,
                 auto=auto, alpha=alpha, document=document, name=name)
+
+
+def lac_hermite(p0, t0, p1, t1, alpha, tolerance=None):
+    """G1 Hermite log-aesthetic curve segment of slope alpha (paper 001; Yoshida & Saito) as
+    a non-rational Part.BSplineCurve within `tolerance` (a dict: position (x chord, default
+    1e-6), curvature (relative, 1e-5), alpha (0.01)), verified densely after construction.
+    Returns an LACHermiteSegment (.curve, .alpha, .errors, .within_tolerance).  Raises
+    ValueError for bad data and InfeasibleHermite outside the region for this alpha (its
+    message gives the bound and the alpha range that works)."""
+    from .fc.segments import lac_hermite as solve
+    return solve(p0, t0, p1, t1, alpha, tolerance)
+
+
+def lac_feasible(p0, t0, p1, t1, alpha):
+    """Whether an LAC segment of slope alpha interpolates the G1 data (no solve)."""
+    from .fc.segments import lac_feasible as feasible
+    return feasible(p0, t0, p1, t1, alpha)

@@ -1,8 +1,9 @@
-"""Core segments -> Part geometry: a G1 Hermite T-cubic as a Part.BSplineCurve."""
+"""Core segments -> Part geometry: G1 Hermite T-cubics and LACs as Part.BSplineCurves."""
 import FreeCAD
+import numpy as np
 import Part
 
-from ..core import tcubic
+from ..core import lac, lac_bspline, tcubic
 
 
 def bezier_bspline(poles):
@@ -45,3 +46,45 @@ def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     """fa.tcubic_hermite: FreeCAD vectors or sequences in, a TCubicSegment out."""
     points = [tuple(v) for v in (p0, t0, p1, t1)]
     return TCubicSegment(tcubic.hermite(*points, a=a, c=c, alpha=alpha))
+
+
+class LACHermiteSegment:
+    """What fa.lac_hermite returns.
+
+    curve: a non-rational Part.BSplineCurve (degree 7, C3 knots) from p0 to p1 in the data's
+    plane, within `tolerance` of the log-aesthetic curve of slope `alpha`; errors: the
+    position (relative to the chord), curvature (relative) and alpha (absolute) errors measured
+    densely after construction; within_tolerance: whether all three hold (the alpha of a
+    nearly circular arc is swamped by rounding: then only position and curvature do);
+    segment: the exact core segment (lac.LACSegment)."""
+
+    def __init__(self, segment, tolerance):
+        self.segment, self.alpha = segment, segment.alpha
+        self.tolerance = dict(lac_bspline.DEFAULT_TOLERANCE, **(tolerance or {}))
+        degree, knots, poles, self.errors = lac_bspline.bspline_of(segment, tolerance)
+        distinct, mults = np.unique(knots, return_counts=True)
+        self.curve = Part.BSplineCurve()
+        self.curve.buildFromPolesMultsKnots([FreeCAD.Vector(*map(float, p)) for p in poles],
+                                            [int(m) for m in mults], [float(k) for k in distinct],
+                                            False, degree)
+        self.within_tolerance = all(not self.errors[k] > self.tolerance[k] for k in self.errors)
+
+    def __repr__(self):
+        errors = ", ".join(f"{k} {v:.2g}" for k, v in self.errors.items())
+        return f"<LACHermiteSegment alpha={self.alpha:.6g}, {self.curve.NbPoles} poles, {errors}>"
+
+
+def lac_hermite(p0, t0, p1, t1, alpha, tolerance=None):
+    """fa.lac_hermite: FreeCAD vectors or sequences in, an LACHermiteSegment out; a warning in
+    the Report view where the B-spline misses a tolerance (see within_tolerance)."""
+    points = [tuple(v) for v in (p0, t0, p1, t1)]
+    result = LACHermiteSegment(lac.hermite(*points, alpha), tolerance)
+    if not result.within_tolerance:
+        FreeCAD.Console.PrintWarning(f"lac_hermite: {result!r} misses its tolerance "
+                                     f"{result.tolerance}\n")
+    return result
+
+
+def lac_feasible(p0, t0, p1, t1, alpha):
+    """fa.lac_feasible: whether an LAC segment of slope alpha meets the G1 data."""
+    return lac.feasible(*[tuple(v) for v in (p0, t0, p1, t1)], alpha)
