@@ -24,13 +24,6 @@ V = FreeCAD.Vector
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-@pytest.fixture
-def doc():
-    document = FreeCAD.newDocument("CombTest")
-    yield document
-    FreeCAD.closeDocument(document.Name)
-
-
 def feature(doc, name, shape):
     obj = doc.addObject("Part::Feature", name)
     obj.Shape = shape

@@ -20,13 +20,6 @@ V = FreeCAD.Vector
 TOL = 1e-9
 
 
-@pytest.fixture
-def doc():
-    document = FreeCAD.newDocument("TCubicObject")
-    yield document
-    FreeCAD.closeDocument(document.Name)
-
-
 def closed_form_kappa(t, a, c):
     dx, dy = 6 * t, 6 * c * t - 3 * t * t + 3
     return 18 * a * (t * t + 1) / math.hypot(a * dx, dy) ** 3
