@@ -20,8 +20,9 @@ class AestheticWorkbench(FreeCADGui.Workbench):
                                            "AestheticWorkbench.svg")
 
     def Initialize(self):
-        from freecad_aesthetic.gui import comb_commands, commands, tcubic_commands
-        names = [*commands.COMMANDS, *comb_commands.COMMANDS, *tcubic_commands.COMMANDS]
+        from freecad_aesthetic.gui import comb_commands, commands, lac_commands, tcubic_commands
+        names = [*commands.COMMANDS, *comb_commands.COMMANDS, *tcubic_commands.COMMANDS,
+                 *lac_commands.COMMANDS]
         self.appendToolbar("Aesthetic analysis", names)
         self.appendMenu("&Aesthetic", names)
 

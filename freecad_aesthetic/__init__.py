@@ -17,6 +17,8 @@ The macro API::
     seg = fa.lac_hermite(p0, t0, p1, t1, alpha)   # log-aesthetic G1 segment, any alpha
     seg.curve, seg.alpha, seg.errors               # non-rational B-spline, achieved errors
     fa.lac_feasible(p0, t0, p1, t1, alpha)        # -> bool
+    seg = fa.make_lac_segment((obj1, "Edge1", "Last"), (obj2, "Edge1", "First"), alpha=-1)
+                                    # parametric LACSegment document object
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
 Everything here runs headless; nothing imports the GUI.
@@ -26,7 +28,8 @@ from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
 __all__ = ["analyze", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
-           "make_tcubic_segment", "lac_hermite", "lac_feasible", "InfeasibleHermite"]
+           "make_tcubic_segment", "lac_hermite", "lac_feasible",
+           "make_lac_segment", "InfeasibleHermite"]
 
 
 def analyze(edge, name=None):
@@ -84,3 +87,14 @@ def lac_feasible(p0, t0, p1, t1, alpha):
     """Whether an LAC segment of slope alpha interpolates the G1 data (no solve)."""
     from .fc.segments import lac_feasible as feasible
     return feasible(p0, t0, p1, t1, alpha)
+
+
+def make_lac_segment(start, end, *, start_tangent=None, end_tangent=None, alpha=0.0,
+                     tolerance=None, document=None, name="LACSegment"):
+    """A parametric LACSegment document object of LCG slope alpha, recomputed.  start, end:
+    (object, "EdgeN", "First" | "Last") for a vertex of an edge (the tangent continues the
+    edge), or a point with start_tangent / end_tangent; tolerance as lac_hermite's; see
+    freecad_aesthetic.objects.lac_segment."""
+    from .objects.lac_segment import make_lac_segment as make
+    return make(start, end, start_tangent=start_tangent, end_tangent=end_tangent, alpha=alpha,
+                tolerance=tolerance, document=document, name=name)

@@ -2,6 +2,7 @@
 and the start from FreeCAD's event loop.  Imported by the scripts FreeCAD runs (gui_*.py),
 never by pytest."""
 import json
+import math
 import os
 import sys
 import time
@@ -134,6 +135,21 @@ def task_button(which):
         if button is not None and button.isVisible():
             return button
     return None
+
+
+def g1_error(obj, p0, t0, p1, t1):
+    """Largest relative miss of the object's edge at the G1 data: end points over the chord,
+    and the sines of the tangents' angles (inf if the tangent points backwards)."""
+    if obj.Shape.isNull() or len(obj.Shape.Edges) != 1:
+        return math.inf
+    edge = obj.Shape.Edge1
+    chord = (p1 - p0).Length
+    errors = [(edge.valueAt(edge.FirstParameter) - p0).Length / chord,
+              (edge.valueAt(edge.LastParameter) - p1).Length / chord]
+    for u, wanted in ((edge.FirstParameter, t0), (edge.LastParameter, t1)):
+        got, wanted = edge.derivative1At(u).normalize(), FreeCAD.Vector(wanted).normalize()
+        errors.append(got.cross(wanted).Length if got.dot(wanted) > 0 else math.inf)
+    return max(errors)
 
 
 def start(run, result_name):

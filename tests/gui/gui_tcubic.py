@@ -18,29 +18,14 @@ import Part
 from PySide import QtCore, QtGui
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
-from gui_harness import (OUTPUT, check, close_start_page, frame_from_top, screenshot,
-                         settle, start, task_button, window)
+from gui_harness import (OUTPUT, check, close_start_page, frame_from_top, g1_error,
+                         screenshot, settle, start, task_button, window)
 
 SCREENSHOTS = {name: (os.path.join(OUTPUT, name),)      # `make screenshots` copies them to docs/
                for name in ("screenshot-tcubic.png", "screenshot-tcubic-maps.png")}
 SEGMENT, MAPS = "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps"
 G1_RTOL = 1e-9
 V = FreeCAD.Vector
-
-
-def g1_error(obj, p0, t0, p1, t1):
-    """Largest relative miss of the object's edge at the G1 data: end points over the chord,
-    and the sines of the tangents' angles (inf if the tangent points backwards)."""
-    if obj.Shape.isNull() or len(obj.Shape.Edges) != 1:
-        return math.inf
-    edge = obj.Shape.Edge1
-    chord = (p1 - p0).Length
-    errors = [(edge.valueAt(edge.FirstParameter) - p0).Length / chord,
-              (edge.valueAt(edge.LastParameter) - p1).Length / chord]
-    for u, wanted in ((edge.FirstParameter, t0), (edge.LastParameter, t1)):
-        got, wanted = edge.derivative1At(u).normalize(), V(wanted).normalize()
-        errors.append(got.cross(wanted).Length if got.dot(wanted) > 0 else math.inf)
-    return max(errors)
 
 
 def source_edges(document):

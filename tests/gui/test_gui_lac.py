@@ -1,0 +1,21 @@
+"""Runs gui_lac.py in FreeCAD's GUI under Xvfb with test_gui.py's runner."""
+import os
+
+import pytest
+
+import test_gui
+
+SCRIPT = os.path.join(test_gui.HERE, "gui_lac.py")
+
+
+@pytest.fixture(scope="module")
+def lac_result(tmp_path_factory):
+    return test_gui.run_gui_script(SCRIPT, tmp_path_factory)
+
+
+def test_lac_gui(lac_result):
+    assert lac_result["error"] is None, lac_result["error"]
+    failed = {name: c["detail"] for name, c in lac_result["checks"].items() if not c["ok"]}
+    assert not failed, failed
+    assert len(lac_result["checks"]) >= 20, sorted(lac_result["checks"])
+    assert lac_result["ok"] and lac_result["returncode"] == 0
