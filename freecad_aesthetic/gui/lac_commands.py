@@ -7,7 +7,7 @@ import FreeCADGui
 
 from .commands import ICONS, tell
 from .panel_viewprovider import PanelViewProvider
-from .tcubic_commands import _code, _describe, picked_ends
+from .tcubic_commands import segment_between_picked_ends
 
 SEGMENT_COLOUR = (0.15, 0.65, 0.3)    # apart from the black edges and the blue T-cubic
 SEGMENT_WIDTH = 3.0
@@ -32,29 +32,13 @@ class CreateLACSegment:
 
 
 def create_segment():
-    """The LAC segment between the selected ends, in one transaction, and its task panel;
-    returns the panel (None, with a message, if the selection does not fit)."""
-    try:
-        start, end = picked_ends(FreeCADGui.Selection.getSelectionEx())
-    except ValueError as error:
-        tell(f"LAC segment: {error}", warning=True)
-        return None
+    """The LAC segment between the selected ends, starting at START_ALPHA, and its task
+    panel, or None."""
     from .lac_panel import LACTaskPanel
-    document = start[0].Document
-    document.openTransaction("LAC segment")
-    # Through the console, as Draft does, so that a recorded macro repeats it.
-    FreeCADGui.addModule("freecad_aesthetic")
-    FreeCADGui.doCommand(f"freecad_aesthetic.make_lac_segment({_code(start)}, {_code(end)}, "
-                         f"alpha={START_ALPHA!r})")
-    obj = document.ActiveObject
-    if getattr(getattr(obj, "Proxy", None), "Type", None) != "LACSegment":
-        document.abortTransaction()
-        tell("LAC segment: the segment could not be made (see the Report view)", True)
-        return None
-    FreeCADGui.Selection.clearSelection()
-    panel = LACTaskPanel(obj, f"From {_describe(start)} to {_describe(end)}")
-    FreeCADGui.Control.showDialog(panel)
-    return panel
+    return segment_between_picked_ends(
+        "LAC segment", "LACSegment", LACTaskPanel,
+        lambda start, end: f"freecad_aesthetic.make_lac_segment({start}, {end}, "
+                           f"alpha={START_ALPHA!r})")
 
 
 class ViewProviderLACSegment(PanelViewProvider):

@@ -89,28 +89,35 @@ class CreateTCubicSegment:
 
 
 def create_segment():
-    """The T-cubic segment between the selected ends, in one transaction, and its task panel;
-    returns the panel (None, with a message, if the selection does not fit)."""
+    """The T-cubic segment between the selected ends (Auto first: the straightest segment;
+    moving a slider in the panel takes over) and its task panel, or None."""
+    from .tcubic_panel import TCubicTaskPanel
+    return segment_between_picked_ends(
+        "T-cubic segment", "TCubicSegment", TCubicTaskPanel,
+        lambda start, end: f"freecad_aesthetic.make_tcubic_segment({start}, {end}, auto=True)")
+
+
+def segment_between_picked_ends(title, proxy_type, panel_class, make_call):
+    """The segment that the console line make_call(start code, end code) makes between the
+    selected ends, in one transaction, and its task panel; returns the panel (None, with a
+    message, if the selection does not fit or nothing was made)."""
     try:
         start, end = picked_ends(FreeCADGui.Selection.getSelectionEx())
     except ValueError as error:
-        tell(f"T-cubic segment: {error}", warning=True)
+        tell(f"{title}: {error}", warning=True)
         return None
-    from .tcubic_panel import TCubicTaskPanel
     document = start[0].Document
-    document.openTransaction("T-cubic segment")
-    # Through the console, as Draft does, so that a recorded macro repeats it.  Auto first:
-    # the straightest segment; moving a slider in the panel takes over.
+    document.openTransaction(title)
+    # Through the console, as Draft does, so that a recorded macro repeats it.
     FreeCADGui.addModule("freecad_aesthetic")
-    FreeCADGui.doCommand(f"freecad_aesthetic.make_tcubic_segment({_code(start)}, "
-                         f"{_code(end)}, auto=True)")
+    FreeCADGui.doCommand(make_call(_code(start), _code(end)))
     obj = document.ActiveObject
-    if getattr(getattr(obj, "Proxy", None), "Type", None) != "TCubicSegment":
+    if getattr(getattr(obj, "Proxy", None), "Type", None) != proxy_type:
         document.abortTransaction()
-        tell("T-cubic segment: the segment could not be made (see the Report view)", True)
+        tell(f"{title}: the segment could not be made (see the Report view)", True)
         return None
     FreeCADGui.Selection.clearSelection()
-    panel = TCubicTaskPanel(obj, f"From {_describe(start)} to {_describe(end)}")
+    panel = panel_class(obj, f"From {_describe(start)} to {_describe(end)}")
     FreeCADGui.Control.showDialog(panel)
     return panel
 
