@@ -5,12 +5,10 @@ import os
 import FreeCAD
 import FreeCADGui
 
-from .commands import ICONS, tell
-from .panel_viewprovider import PanelViewProvider
-from .tcubic_commands import segment_between_picked_ends
+from .commands import ICONS
+from .tcubic_commands import SegmentViewProvider, segment_between_picked_ends
 
 SEGMENT_COLOUR = (0.15, 0.65, 0.3)    # apart from the black edges and the blue T-cubic
-SEGMENT_WIDTH = 3.0
 ICON = os.path.join(ICONS, "AestheticLAC.svg")
 START_ALPHA = -1.0     # the clothoid: the curve designers know; the panel's slider takes over
 
@@ -41,33 +39,12 @@ def create_segment():
                            f"alpha={START_ALPHA!r})")
 
 
-class ViewProviderLACSegment(PanelViewProvider):
-    """Shows the segment's edge, its icon in the tree, and the task panel on double click
-    (every change made there one undo step)."""
+class ViewProviderLACSegment(SegmentViewProvider):
+    COLOUR, ICON, TITLE = SEGMENT_COLOUR, ICON, "LAC segment"
 
-    def __init__(self, vobj):
-        vobj.Proxy = self
-        vobj.LineColor = SEGMENT_COLOUR
-        vobj.LineWidth = SEGMENT_WIDTH
-
-    def attach(self, vobj):
-        self.Object = vobj.Object
-
-    def getIcon(self):
-        return ICON
-
-    def getDefaultDisplayMode(self):
-        return "Flat Lines"
-
-    def open_panel(self, vobj):
+    def panel(self, obj):
         from .lac_panel import LACTaskPanel
-        if FreeCADGui.Control.activeDialog():
-            tell("LAC segment: close the open task panel first.", warning=True)
-            return False
-        panel = LACTaskPanel(vobj.Object)    # before the transaction: it may not open
-        vobj.Object.Document.openTransaction("Edit LAC segment")
-        FreeCADGui.Control.showDialog(panel)
-        return True
+        return LACTaskPanel(obj)
 
 
 COMMANDS = {"Aesthetic_LACSegment": CreateLACSegment()}

@@ -10,7 +10,6 @@ from .commands import ICONS, tell
 from .panel_viewprovider import PanelViewProvider
 
 SEGMENT_COLOUR = (0.1, 0.45, 0.85)    # apart from the black edges it joins
-SEGMENT_WIDTH = 3.0
 ENDS_TOLERANCE = 1e-7    # a picked vertex is an edge's end if this close (relative to the edge)
 
 
@@ -148,33 +147,43 @@ def show_maps_for_selection():
     return show_maps()
 
 
-class ViewProviderTCubicSegment(PanelViewProvider):
-    """Shows the segment's edge, its icon in the tree, and the task panel on double click
-    (every change made there one undo step)."""
+class SegmentViewProvider(PanelViewProvider):
+    """A G1 segment's edge (wide, in a colour of its own), its icon in the tree, and its task
+    panel on double click (every change made there one undo step).  Subclasses set COLOUR,
+    ICON and TITLE, and define panel(obj)."""
+    WIDTH = 3.0
 
     def __init__(self, vobj):
         vobj.Proxy = self
-        vobj.LineColor = SEGMENT_COLOUR
-        vobj.LineWidth = SEGMENT_WIDTH
+        vobj.LineColor = self.COLOUR
+        vobj.LineWidth = self.WIDTH
 
     def attach(self, vobj):
         self.Object = vobj.Object
 
     def getIcon(self):
-        return os.path.join(ICONS, "AestheticTCubic.svg")
+        return self.ICON
 
     def getDefaultDisplayMode(self):
         return "Flat Lines"
 
     def open_panel(self, vobj):
-        from .tcubic_panel import TCubicTaskPanel
         if FreeCADGui.Control.activeDialog():
-            tell("T-cubic segment: close the open task panel first.", warning=True)
+            tell(f"{self.TITLE}: close the open task panel first.", warning=True)
             return False
-        panel = TCubicTaskPanel(vobj.Object)    # before the transaction: it may not open
-        vobj.Object.Document.openTransaction("Edit T-cubic segment")
+        panel = self.panel(vobj.Object)    # before the transaction: it may not open
+        vobj.Object.Document.openTransaction(f"Edit {self.TITLE}")
         FreeCADGui.Control.showDialog(panel)
         return True
+
+
+class ViewProviderTCubicSegment(SegmentViewProvider):
+    COLOUR, TITLE = SEGMENT_COLOUR, "T-cubic segment"
+    ICON = os.path.join(ICONS, "AestheticTCubic.svg")
+
+    def panel(self, obj):
+        from .tcubic_panel import TCubicTaskPanel
+        return TCubicTaskPanel(obj)
 
 
 COMMANDS = {"Aesthetic_TCubicSegment": CreateTCubicSegment(),
