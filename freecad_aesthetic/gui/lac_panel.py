@@ -10,12 +10,10 @@ accept / reject this panel inherits).
 import math
 
 import numpy as np
-from matplotlib.figure import Figure
 from PySide import QtCore, QtGui
 
 import freecad_aesthetic as fa
-from .tcubic_panel import (LAMP, PANEL_WIDTH, PREVIEW_DELAY_MS, FigureCanvasQTAgg,
-                           TCubicTaskPanel, _quietly)
+from .tcubic_panel import LAMP, PANEL_WIDTH, TCubicTaskPanel, _quietly
 
 ALPHA_RANGE = (-3.0, 3.0)
 SLIDER_STEPS = 600           # a step of 0.01 in alpha
@@ -102,26 +100,7 @@ class LACTaskPanel(TCubicTaskPanel):
         flags.addWidget(self.reverse_end)
         layout.addLayout(flags)
 
-        lamp_row = QtGui.QHBoxLayout()
-        self.lamp = QtGui.QLabel()
-        self.lamp.setFixedSize(22, 22)
-        self.message = QtGui.QLabel()
-        self.message.setWordWrap(True)
-        self.message.setTextInteractionFlags(QtCore.Qt.TextSelectableByMouse)
-        lamp_row.addWidget(self.lamp, 0, QtCore.Qt.AlignTop)
-        lamp_row.addWidget(self.message, 1)
-        layout.addLayout(lamp_row)
-
-        self.figure = Figure(figsize=(4.2, 3.4), constrained_layout=True)
-        self.canvas = FigureCanvasQTAgg(self.figure)
-        self.canvas.setMinimumSize(300, 260)
-        self.axes = self.figure.add_subplot(111)
-        layout.addWidget(self.canvas, 1)
-
-        self._timer = QtCore.QTimer(self.form)
-        self._timer.setSingleShot(True)
-        self._timer.setInterval(PREVIEW_DELAY_MS)
-        self._timer.timeout.connect(self.preview)
+        self._add_lamp_plot_and_timer(layout)
         self._show_object()
         self.alpha_slider.valueChanged.connect(
             lambda v: self._changed(self.alpha_box, _slider_to_alpha(v)))

@@ -186,26 +186,7 @@ class TCubicTaskPanel:
             flags.addWidget(box)
         layout.addLayout(flags)
 
-        lamp_row = QtGui.QHBoxLayout()
-        self.lamp = QtGui.QLabel()
-        self.lamp.setFixedSize(22, 22)
-        self.message = QtGui.QLabel()
-        self.message.setWordWrap(True)
-        self.message.setTextInteractionFlags(QtCore.Qt.TextSelectableByMouse)
-        lamp_row.addWidget(self.lamp, 0, QtCore.Qt.AlignTop)
-        lamp_row.addWidget(self.message, 1)
-        layout.addLayout(lamp_row)
-
-        self.figure = Figure(figsize=(4.2, 3.4), constrained_layout=True)
-        self.canvas = FigureCanvasQTAgg(self.figure)
-        self.canvas.setMinimumSize(300, 260)
-        self.axes = self.figure.add_subplot(111)
-        layout.addWidget(self.canvas, 1)
-
-        self._timer = QtCore.QTimer(self.form)
-        self._timer.setSingleShot(True)
-        self._timer.setInterval(PREVIEW_DELAY_MS)
-        self._timer.timeout.connect(self.preview)
+        self._add_lamp_plot_and_timer(layout)
         self._show_object()
         self.a_slider.valueChanged.connect(lambda v: self._changed(self.a_box, _slider_to_a(v)))
         self.c_slider.valueChanged.connect(lambda v: self._changed(self.c_box, _slider_to_c(v)))
@@ -244,6 +225,28 @@ class TCubicTaskPanel:
         obj.ReverseEnd = self.reverse_end.isChecked()
         self.document.recompute()
         self._show_object()
+
+    def _add_lamp_plot_and_timer(self, layout):
+        """The feasibility lamp with its message, the plot, and the timer that previews a
+        change once the slider pauses (shared with the LAC panel)."""
+        lamp_row = QtGui.QHBoxLayout()
+        self.lamp = QtGui.QLabel()
+        self.lamp.setFixedSize(22, 22)
+        self.message = QtGui.QLabel()
+        self.message.setWordWrap(True)
+        self.message.setTextInteractionFlags(QtCore.Qt.TextSelectableByMouse)
+        lamp_row.addWidget(self.lamp, 0, QtCore.Qt.AlignTop)
+        lamp_row.addWidget(self.message, 1)
+        layout.addLayout(lamp_row)
+        self.figure = Figure(figsize=(4.2, 3.4), constrained_layout=True)
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.canvas.setMinimumSize(300, 260)
+        self.axes = self.figure.add_subplot(111)
+        layout.addWidget(self.canvas, 1)
+        self._timer = QtCore.QTimer(self.form)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(PREVIEW_DELAY_MS)
+        self._timer.timeout.connect(self.preview)
 
     def _show_object(self):
         obj = self.obj

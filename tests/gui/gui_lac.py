@@ -46,7 +46,7 @@ def segments(document):
 
 def run():
     import freecad_aesthetic as fa
-    from freecad_aesthetic.gui import lac_panel
+    from freecad_aesthetic.gui import lac_panel, tcubic_panel
     window().resize(QtGui.QApplication.primaryScreen().availableGeometry().size())
     FreeCADGui.activateWorkbench("AestheticWorkbench")
     settle()
@@ -90,7 +90,7 @@ def run():
     sliders = form.findChildren(QtGui.QSlider)
     boxes = form.findChildren(QtGui.QDoubleSpinBox)
     lamp = [w for w in form.findChildren(QtGui.QLabel) if "border-radius" in w.styleSheet()]
-    canvas = form.findChildren(lac_panel.FigureCanvasQTAgg)
+    canvas = form.findChildren(tcubic_panel.FigureCanvasQTAgg)
     check("panel: a slider, a spin box (-3..3), a lamp, a plot", len(sliders) == 1
           and len(boxes) == 1 and (boxes[0].minimum(), boxes[0].maximum()) == (-3, 3)
           and len(lamp) == 1 and len(canvas) == 1)
