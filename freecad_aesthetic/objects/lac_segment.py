@@ -27,7 +27,7 @@ from ..core.lac_bspline import DEFAULT_TOLERANCE
 from ..fc.segments import lac_hermite
 from . import tcubic_segment
 from .base import FeatureProxy
-from .tcubic_segment import SOURCE_ERRORS, _end_link, end_data
+from .tcubic_segment import SOURCE_ERRORS, end_data, parse_ends, set_ends
 
 ERROR_NAMES = {"position": "PositionError", "curvature": "CurvatureError", "alpha": "AlphaError"}
 TOLERANCE_NAMES = {"position": "PositionTolerance", "curvature": "CurvatureTolerance",
@@ -153,34 +153,16 @@ def make_lac_segment(start, end, *, start_tangent=None, end_tangent=None, alpha=
     alpha: the LCG slope.  tolerance: a dict overriding position / curvature / alpha of
     fa.lac_hermite's defaults.  document: where to add it (default: the linked object's,
     else the active one)."""
-    ends = {}
-    for label, value, tangent in (("start", start, start_tangent), ("end", end, end_tangent)):
-        if isinstance(value, tuple) and len(value) == 3 and hasattr(value[0], "TypeId"):
-            ends[label] = ("Edge", *_end_link(value))
-            document = document or value[0].Document
-        elif tangent is None:
-            raise ValueError(f"a numeric {label} point needs {label}_tangent")
-        else:
-            ends[label] = ("", FreeCAD.Vector(*value), FreeCAD.Vector(*tangent))
+    ends, document = parse_ends(start, end, start_tangent, end_tangent, document)
     unknown = set(tolerance or {}) - set(TOLERANCE_NAMES)
     if unknown:
         raise ValueError(f"unknown tolerance(s) {sorted(unknown)}: use {sorted(TOLERANCE_NAMES)}")
-    document = document or FreeCAD.ActiveDocument
-    if document is None:
-        raise ValueError("no document: pass document= or open one")
     obj = document.addObject("Part::FeaturePython", name)
     LACSegment(obj)
     if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
         from ..gui.lac_commands import ViewProviderLACSegment
         ViewProviderLACSegment(obj.ViewObject)
-    for label, prefix in (("start", "Start"), ("end", "End")):
-        kind, first, second = ends[label]
-        if kind:      # a link and its end
-            setattr(obj, prefix + "Edge", first)
-            setattr(obj, prefix + "EdgeEnd", second)
-        else:
-            setattr(obj, prefix, first)
-            setattr(obj, prefix + "Tangent", second)
+    set_ends(obj, ends)
     obj.Alpha = float(alpha)
     for key, value in (tolerance or {}).items():
         setattr(obj, TOLERANCE_NAMES[key], float(value))

@@ -194,34 +194,47 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
     a, c: stretch and shear; auto=True searches them.  alpha: a target LCG slope for the
     choice.  document: where to add it (default: the linked object's, else the active one).
     """
-    ends = {}
-    for label, value, tangent in (("start", start, start_tangent), ("end", end, end_tangent)):
-        if isinstance(value, tuple) and len(value) == 3 and hasattr(value[0], "TypeId"):
-            ends[label] = ("link", *_end_link(value))
-            document = document or value[0].Document
-        elif tangent is None:
-            raise ValueError(f"a numeric {label} point needs {label}_tangent")
-        else:
-            ends[label] = ("point", FreeCAD.Vector(*value), FreeCAD.Vector(*tangent))
-    document = document or FreeCAD.ActiveDocument
-    if document is None:
-        raise ValueError("no document: pass document= or open one")
+    ends, document = parse_ends(start, end, start_tangent, end_tangent, document)
     obj = document.addObject("Part::FeaturePython", name)
     TCubicSegment(obj)
     if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
         from ..gui.tcubic_commands import ViewProviderTCubicSegment
         ViewProviderTCubicSegment(obj.ViewObject)
-    for label, prefix in (("start", "Start"), ("end", "End")):
-        kind, first, second = ends[label]
-        if kind == "link":
-            setattr(obj, prefix + "Edge", first)
-            setattr(obj, prefix + "EdgeEnd", second)
-        else:
-            setattr(obj, prefix, first)
-            setattr(obj, prefix + "Tangent", second)
+    set_ends(obj, ends)
     obj.A, obj.C, obj.Auto = float(a), float(c), bool(auto)
     obj.UseTargetAlpha = alpha is not None
     if alpha is not None:
         obj.TargetAlpha = float(alpha)
     obj.recompute(True)
     return obj
+
+
+def parse_ends(start, end, start_tangent, end_tangent, document):
+    """({"Start": ..., "End": ...}, document) for a make_* function's ends: each an edge end
+    (object, "EdgeN", "First" | "Last") or a point with its tangent.  The document defaults
+    to the linked object's, else the active one."""
+    ends = {}
+    for prefix, value, tangent in (("Start", start, start_tangent), ("End", end, end_tangent)):
+        label = prefix.lower()
+        if isinstance(value, tuple) and len(value) == 3 and hasattr(value[0], "TypeId"):
+            ends[prefix] = ("link", *_end_link(value))
+            document = document or value[0].Document
+        elif tangent is None:
+            raise ValueError(f"a numeric {label} point needs {label}_tangent")
+        else:
+            ends[prefix] = ("point", FreeCAD.Vector(*value), FreeCAD.Vector(*tangent))
+    document = document or FreeCAD.ActiveDocument
+    if document is None:
+        raise ValueError("no document: pass document= or open one")
+    return ends, document
+
+
+def set_ends(obj, ends):
+    """Write parse_ends' ends into a segment object's Start* / End* properties."""
+    for prefix, (kind, first, second) in ends.items():
+        if kind == "link":
+            setattr(obj, prefix + "Edge", first)
+            setattr(obj, prefix + "EdgeEnd", second)
+        else:
+            setattr(obj, prefix, first)
+            setattr(obj, prefix + "Tangent", second)
