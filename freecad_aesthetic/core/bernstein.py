@@ -6,6 +6,7 @@ products and derivatives keep their digits where expanded power forms cancel, ev
 in the convex hull of the coefficients, and the number of sign changes of the coefficients
 bounds the number of roots (Descartes' rule), so subdivision isolates every root.
 """
+import functools
 import math
 
 import numpy as np
@@ -14,23 +15,43 @@ ISOLATION_WIDTH = 1e-12   # an interval this narrow still holding several sign c
                           # multiple root (or a cluster): odd multiplicity counts once
 
 
+@functools.lru_cache(maxsize=None)
 def _binomials(n):
-    return np.array([math.comb(n, i) for i in range(n + 1)], dtype=float)
+    # Floats: a Python int past 2**63 would turn the arrays into objects (degree 25 rational
+    # 3-D curves have E of degree ~ 150, with binomials ~ 1e44).
+    return np.array([float(math.comb(n, i)) for i in range(n + 1)])
+
+
+@functools.lru_cache(maxsize=None)
+def _power_to_bernstein(n):
+    """M with M @ (power coefficients, lowest first) = Bernstein coefficients, degree n:
+    b_i = sum_k C(i, k) / C(n, k) a_k, all weights positive."""
+    return np.array([[math.comb(i, k) / math.comb(n, k) for k in range(n + 1)]
+                     for i in range(n + 1)])
 
 
 def _column(values, ndim):
     return values.reshape((-1,) + (1,) * (ndim - 1))
 
 
-def from_power(c):
-    """Bernstein coefficients from power coefficients in scipy PPoly order (highest first)."""
-    n = c.shape[0] - 1
-    ascending = c[::-1]
-    out = np.zeros_like(ascending)
-    for i in range(n + 1):
-        for k in range(i + 1):
-            out[i] += math.comb(i, k) / math.comb(n, k) * ascending[k]
-    return out
+def from_power(a):
+    """Bernstein coefficients from power coefficients a_0 .. a_n (lowest first), on axis 0.
+    Every weight is positive, so from_power(|a|) bounds the result's rounding."""
+    return np.tensordot(_power_to_bernstein(a.shape[0] - 1), a, axes=1)
+
+
+def from_taylor_at_ends(start, end, magnitudes=False):
+    """Bernstein coefficients of a polynomial given by its Taylor coefficients (lowest
+    first, on axis 0) at 0 and at 1: the first half from the start, the second from the end
+    (b_(n-j) = sum_k C(j, k) / C(n, k) (-1)^k e_k), so neither half sums terms of more than
+    about 3^(n/2) times its size.  magnitudes: start and end are bounds |a_k|, |e_k|, and so
+    is the result."""
+    n = start.shape[0] - 1
+    sign = np.where(np.arange(n + 1) % 2 & (not magnitudes), -1.0, 1.0)
+    low = from_power(start)
+    high = from_power(sign.reshape((-1,) + (1,) * (end.ndim - 1)) * end)[::-1]
+    half = n // 2 + 1
+    return np.concatenate([low[:half], high[half:]])
 
 
 def multiply(a, b):
@@ -38,8 +59,9 @@ def multiply(a, b):
     shape = (m + n + 1,) + np.broadcast_shapes(a.shape[1:], b.shape[1:])
     out = np.zeros(shape)
     scaled_b = b * _column(_binomials(n), b.ndim)
+    scaled_a = a * _column(_binomials(m), a.ndim)
     for i in range(m + 1):
-        out[i:i + n + 1] += math.comb(m, i) * a[i] * scaled_b
+        out[i:i + n + 1] += scaled_a[i] * scaled_b
     return out / _column(_binomials(m + n), len(shape))
 
 

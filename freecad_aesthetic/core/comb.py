@@ -24,7 +24,6 @@ import numpy as np
 from scipy.interpolate import BSpline, make_interp_spline
 
 from .colours import aesthetic_colours
-from .curvature import JUMP_RTOL, TANGENT_JUMP_TOL
 from .lcg import pointwise_alpha
 
 MODES = ("curvature", "radius", "logarithmic")
@@ -238,23 +237,8 @@ def _span_samples(field, per_span, spacing):
     v = np.where(k == 0, span, np.where(end, span + 1 - SPAN_END, v))
     v[-1] = spans
     # A span's end sample stays only where the next span starts with a jump (or none follows).
-    keep = ~end | np.append(_knot_jumps(field), True)[span]
+    keep = ~end | np.append(field.broken_knots(), True)[span]
     return v[keep], s[keep]
-
-
-def _knot_jumps(field):
-    """Whether kappa or the tangent jumps at each interior knot.  Only a knot of multiplicity
-    degree - 1 or more can break the curvature's continuity: the others are not asked."""
-    curve = field.curve
-    inner = field.breaks[1:-1]
-    multiplicity = np.searchsorted(curve.knots, inner, "right") - np.searchsorted(
-        curve.knots, inner, "left")
-    jump = np.zeros(len(inner), dtype=bool)
-    if np.any(multiplicity >= curve.degree - 1):
-        before, after, turn = field.knot_jumps()
-        local = np.maximum(np.abs(before), np.abs(after))
-        jump = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local)
-    return jump
 
 
 def _points_and_normals(field, u, kappa):

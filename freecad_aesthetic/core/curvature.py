@@ -31,6 +31,8 @@ from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
 
 ROUNDING_RTOL = 1e-12         # a polynomial within this of its rounding bound, coefficient by
                               # coefficient, is zero: N for a straight span, E for an arc
+STRAIGHT_KAPPA = 1e-12        # |kappa| x the curve's size below this all over a span (a radius
+                              # of 1e12 sizes) is straight: no float data resolves such turning
 CONSTANT_RTOL = 1e-9          # |kappa| this even over a span whose E vanishes: an arc
 CHECKPOINTS = 9
 KNOT_SNAP_TOL = 1e-9          # roots this close to a span end (in tau) belong to the knot
@@ -41,6 +43,8 @@ NOISE_PAIR_RTOL = 1e-9        # a max and a min next to each other whose curvatu
                               # well are one double root split by rounding: neither is real
 JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local |kappa|
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
+KAPPA_ROUNDING_EPS = 1e3 * np.finfo(float).eps   # a few thousand roundings of a value: the
+                              # margin of `_curvature_rounding`, as ROUNDING_RTOL's
 STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
                               # direction of the first derivative that does not vanish
 GAUSS_POINTS = 16
@@ -113,38 +117,54 @@ class CurvatureField:
         self.rational = curve.rational
         # Centre and scale to unit size: keeps the rational terms free of cancellation.
         local = (local - local.mean(axis=0)) / self.size
-        _, self._taylor = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
-                                                      curve.weights))
-        self._feature_polynomials(bz.from_power(self._taylor))
+        _, taylor, rounding = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
+                                                          curve.weights))
+        self._taylor, self._taylor_bound = _span_local(taylor, rounding)
+        self._feature_polynomials()
         self.quadrature_cuts, self._cut_arc = self._arc_table()
         self.length = float(self._cut_arc[-1])
         self._inverse_arc = None   # the table at_arc_length builds on first use
+        self._broken = None        # broken_knots, on first use
 
-    def _feature_polynomials(self, homogeneous):
+    def _feature_polynomials(self):
         """N (inflections, straight spans) and E (extrema, arcs) in the Bernstein basis, each
-        with a coefficient-wise bound of its rounding error (up to a factor of a few eps)."""
-        x = _bounded(homogeneous[..., :-1])
-        x1 = _derivative(x)
-        x2 = _derivative(x1)
+        with a coefficient-wise bound of its rounding error (up to a factor of a few eps).
+
+        Every factor comes from the span's own Taylor coefficients (`_span_local`), and
+        derivatives are taken in the power basis (k a_k: one rounding) rather than by
+        differencing Bernstein coefficients, which cancel on a span short against the curve
+        and leave a bound far above the value (a curved span would read as straight).  For
+        the same reason N' and D' have formulas of their own:
+        N' = W (X' x X''') + W''' (X x X') - W' (X x X'''),  D' = 2 A.A',  A' = X'' W - X W''."""
+        start, end = (_power_derivatives(self._taylor[::-1, side], self._taylor_bound[::-1, side],
+                                         3) for side in (0, 1))
+        derivatives = [(bz.from_taylor_at_ends(a, e), bz.from_taylor_at_ends(b, f, True))
+                       for (a, b), (e, f) in zip(start, end)]
+        x = [(c[..., :-1], b[..., :-1]) for c, b in derivatives]
         cross = _cross2 if self.planar else _cross3
         if self.rational:
-            w = _bounded(homogeneous[..., -1])
-            w1 = _derivative(w)
-            w2 = _derivative(w1)
-            vec = (lambda p: p) if self.planar else (lambda p: (p[0][..., None], p[1][..., None]))
-            n = _add(_mul(vec(w), cross(x1, x2)), _mul(vec(w2), cross(x, x1)),
-                     _neg(_mul(vec(w1), cross(x, x2))))
-            a = _add(_mul(x1, (w[0][..., None], w[1][..., None])),
-                     _neg(_mul(x, (w1[0][..., None], w1[1][..., None]))))
+            w = [(c[..., -1], b[..., -1]) for c, b in derivatives]
+            w_n = w if self.planar else [_as_vector(p) for p in w]   # w times a cross product
+            x_x1 = cross(x[0], x[1])
+            n = _add(_mul(w_n[0], cross(x[1], x[2])), _mul(w_n[2], x_x1),
+                     _neg(_mul(w_n[1], cross(x[0], x[2]))))
+            n1 = _add(_mul(w_n[0], cross(x[1], x[3])), _mul(w_n[3], x_x1),
+                      _neg(_mul(w_n[1], cross(x[0], x[3]))))
+            w_a = [_as_vector(p) for p in w]
+            a = _add(_mul(x[1], w_a[0]), _neg(_mul(x[0], w_a[1])))
+            a1 = _add(_mul(x[2], w_a[0]), _neg(_mul(x[0], w_a[2])))
         else:
-            n, a = cross(x1, x2), x1
-        f = n if self.planar else _dot(n, n)
-        d = _dot(a, a)
-        f1, d1 = _derivative(f), _derivative(d)
+            n, n1, a, a1 = cross(x[1], x[2]), cross(x[1], x[3]), x[1], x[2]
+        if self.planar:
+            f, f1 = n, n1
+        else:
+            f, f1 = _dot(n, n), _scale(2, _dot(n, n1))
+        d, d1 = _dot(a, a), _scale(2, _dot(a, a1))
         e = _add(_scale(2 * self.beta, _mul(f1, d)), _scale(-3, _mul(f, d1)))
         if self.rational:
-            e = _add(_mul(w, e), _scale(6, _mul(_mul(w1, f), d)))
-        self.straight = _vanishes(n)
+            e = _add(_mul(w[0], e), _scale(6, _mul(_mul(w[1], f), d)))
+        self.straight = _vanishes(n) | (_kappa_bound(n[0], d[0], w[0][0] if self.rational
+                                                     else None) <= STRAIGHT_KAPPA)
         self.constant = self.straight | self._flat_at_checkpoints(_vanishes(e))
         self._n, self._n_bound = n if self.planar else (None, None)
         self._e, self._e_bound = e
@@ -266,7 +286,8 @@ class CurvatureField:
 
     def _derivatives(self, i, tau, order):
         """[r, r', ..., r^(order)] (d/dtau, normalised units) in spans i at local tau."""
-        h = _horner(self._taylor[:, i], tau[..., None], order)
+        side = (tau > 0.5).astype(int)      # each half of a span from its own end
+        h = _horner(self._taylor[:, side, i], (tau - side)[..., None], order)
         if not self.rational:
             return [p[..., :-1] for p in h]
         w = [p[..., -1:] for p in h]
@@ -381,6 +402,57 @@ class CurvatureField:
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
 
+    def broken_knots(self):
+        """Whether kappa or the tangent jumps at each interior knot (computed once).
+
+        A knot of multiplicity degree - 2 or less leaves r twice differentiable, so nothing
+        can jump there unless r' vanishes; elsewhere a jump must exceed JUMP_RTOL of the local
+        |kappa| and the rounding of both one-sided values (`_curvature_rounding`), which on a
+        nearly straight short span is far above eps |kappa|."""
+        if self._broken is None:
+            inner = self.breaks[1:-1]
+            knots = self.curve.knots
+            multiplicity = (np.searchsorted(knots, inner, "right")
+                            - np.searchsorted(knots, inner, "left"))
+            left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
+            smooth = (multiplicity <= self.curve.degree - 2) & ~self._stalled(right, 0.0)
+            broken = np.zeros(len(inner), dtype=bool)
+            ask = ~smooth
+            if ask.any():
+                before, after, turn = (a[ask] for a in self.knot_jumps())
+                noise = (self._curvature_rounding(left[ask], 1.0)
+                         + self._curvature_rounding(right[ask], 0.0))
+                local = np.maximum(np.abs(before), np.abs(after))
+                broken[ask] = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after)
+                                                           > JUMP_RTOL * local + noise)
+            self._broken = broken
+        return self._broken
+
+    def _curvature_rounding(self, spans, tau):
+        """A bound of the rounding error of kappa at span ends (`_local_at`'s value): the
+        errors of r' and r'' (from the coefficients' bounds, `_span_local`) propagated
+        through |r' x r''| / |r'|^3, times KAPPA_ROUNDING_EPS."""
+        tau = np.full(len(spans), tau)
+        r = self._derivatives(spans, tau, 2)
+        side = int(tau[0] > 0.5)
+        bound = _horner(self._taylor_bound[:, side, spans], np.abs(tau - side)[:, None], 2)
+        w = np.abs(_horner(self._taylor[:, side, spans], (tau - side)[:, None], 0)[0][:, -1])
+        size = [np.linalg.norm(d, axis=-1) for d in r]
+        x_bound = [np.sum(b[:, :-1], axis=-1) for b in bound]
+        w_bound = [b[:, -1] for b in bound]
+        r1_bound = (x_bound[1] + w_bound[1] * size[0]) / w
+        r2_bound = (x_bound[2] + 2 * w_bound[1] * size[1] + w_bound[2] * size[0]) / w
+        with np.errstate(divide="ignore", invalid="ignore"):
+            kappa = np.abs(self._local_at(spans, tau, order=2)[0]) * self.size
+            error = (r2_bound / size[1] ** 2 + 3 * kappa * r1_bound / size[1])
+        return np.where(np.isfinite(error), KAPPA_ROUNDING_EPS * error / self.size, np.inf)
+
+    def _stalled(self, spans, tau):
+        """Whether r' vanishes (to STALL_RTOL of the first three derivatives) at span ends."""
+        r = self._derivatives(spans, np.full(len(spans), tau), 3)[1:]
+        size = sum(np.linalg.norm(d, axis=-1) for d in r)
+        return np.linalg.norm(r[0], axis=-1) <= STALL_RTOL * size
+
     def _end_tangent(self, spans, tau):
         """Tangent direction at a span end, as the one-sided limit: where r' vanishes there
         (coincident poles) it is the first non-vanishing derivative, with the sign of
@@ -412,10 +484,7 @@ class CurvatureField:
         kappa, g = self._local_at(i, tau)[:2]
         side = np.where(self.straight[i], 0, np.sign(kappa))
         trend = np.where(self.constant[i] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
-        before, after, turn = self.knot_jumps()
-        local = np.maximum(np.abs(before), np.abs(after))
-        broken = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local + 1e-12
-                                              / self.size)
+        broken = self.broken_knots()
         inner = np.arange(1, len(cuts) - 1)
         v = cuts[inner]
         knot = np.where(v == np.floor(v), v.astype(int) - 1, -1)   # -1: not at a knot
@@ -475,11 +544,51 @@ def _cross_values(a, b):
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
 
+def _span_local(taylor, rounding):
+    """Each span's Taylor coefficients (`span_polynomials`' layout) moved to the span's own
+    frame: the homogeneous coordinates scaled so that max |W_k| = 1 (r = X / W does not
+    change) and the origin at the span's start point r0 (curvature does not change), so every
+    coefficient is of the size of the span's own geometry, not of the whole curve's.  Returns
+    the coefficients and a bound of their magnitude and rounding, to which the translation
+    X - r0 W adds |r0| times W's."""
+    scale = np.abs(taylor[:, 0, :, -1]).max(axis=0)[:, None]
+    h, bound = taylor / scale, (np.abs(taylor) + rounding) / scale
+    w, w_bound = h[..., -1:], bound[..., -1:]
+    r0 = h[-1, 0, :, :-1] / w[-1, 0]
+    x = h[..., :-1] - r0 * w
+    x_bound = bound[..., :-1] + np.abs(r0) * w_bound
+    return np.concatenate([x, w], axis=-1), np.concatenate([x_bound, w_bound], axis=-1)
+
+
+def _power_derivatives(c, bound, order):
+    """[(p, bound), (p', bound'), ...] up to `order` for ascending power coefficients on axis
+    0; the derivative of a constant is a zero constant."""
+    out = [(c, bound)]
+    for _ in range(order):
+        c, bound = out[-1]
+        k = np.arange(1, len(c), dtype=float).reshape((-1,) + (1,) * (c.ndim - 1))
+        out.append((k * c[1:], k * bound[1:]) if len(c) > 1 else (0 * c, 0 * bound))
+    return out
+
+
+def _kappa_bound(n, d, w=None):
+    """Per span, a bound of |kappa| = |W^3 N| / D^(3/2) from the Bernstein coefficients
+    (convex hull: each polynomial lies between its smallest and largest coefficient); inf
+    where D's coefficients do not stay positive."""
+    numerator = np.abs(n).reshape(n.shape[0], n.shape[1], -1).sum(axis=-1).max(axis=0)
+    if w is not None:
+        numerator = numerator * np.abs(w).max(axis=0) ** 3
+    low = d.min(axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(low > 0, numerator / np.abs(low) ** 1.5, np.inf)
+
+
+def _as_vector(p):
+    """A scalar bounded polynomial with a trailing axis, to multiply vector-valued ones."""
+    return p[0][..., None], p[1][..., None]
+
+
 # Bernstein polynomials carried with a bound of their rounding: (coefficients, bound).
-def _bounded(p):
-    return p, np.abs(p)
-
-
 def _mul(a, b):
     return bz.multiply(a[0], b[0]), bz.multiply(a[1], b[1])
 
@@ -494,13 +603,6 @@ def _neg(a):
 
 def _scale(k, a):
     return k * a[0], abs(k) * a[1]
-
-
-def _derivative(a):
-    n = a[0].shape[0] - 1
-    if n == 0:
-        return np.zeros_like(a[0]), np.zeros_like(a[1])
-    return bz.derivative(a[0]), n * (a[1][1:] + a[1][:-1])
 
 
 def _component(a, k):

@@ -134,19 +134,37 @@ def plane_basis(normal):
 
 
 def span_polynomials(curve):
-    """Exact polynomial pieces of a NURBS curve.
+    """Exact polynomial pieces of a NURBS curve, as Taylor expansions at both span ends.
 
-    Returns (breaks, coefficients): coefficients has shape (degree + 1, spans, dim + 1) in
-    `PPoly` order, span i mapping tau in [0, 1] to the homogeneous point at
-    u = breaks[i] + tau * (breaks[i + 1] - breaks[i]).  The Taylor coefficients come from the
-    right-hand derivatives at each span's start.
+    Returns (breaks, coefficients, rounding).  coefficients has shape
+    (degree + 1, 2, spans, dim + 1) in `PPoly` order (highest power first): [:, 0, i] maps
+    tau in [0, 1] to the homogeneous point at u = breaks[i] + tau * (breaks[i + 1] -
+    breaks[i]) as a polynomial in tau, [:, 1, i] the same polynomial in tau - 1 (the
+    one-sided derivatives at the span's end).  Evaluating each half of a span from its own
+    end keeps the power form's rounding to about (3/2)^degree eps, not 3^degree eps.
+    rounding, of the same shape, is the size of each coefficient's rounding error in units of
+    eps: what a change of eps x (the largest homogeneous pole of the span) in every pole can
+    do to it, from the derivatives of a spline whose coefficients alternate in sign (the
+    largest ones a unit coefficient vector makes).  A coefficient can be far smaller than its
+    rounding (the second derivative of a straight span) but never reliably so.
     """
     breaks = curve.breaks()
     lengths = np.diff(breaks)
-    spline = BSpline(curve.knots, curve.homogeneous(), curve.degree)
+    homogeneous = curve.homogeneous()
     k = curve.degree
-    coefficients = np.empty((k + 1, len(lengths), curve.poles.shape[1] + 1))
+    alternating = np.where(np.arange(len(homogeneous)) % 2, -1.0, 1.0)
+    values = np.column_stack([homogeneous, alternating])
+    forward = BSpline(curve.knots, values, k)
+    # Left limits at the span ends: right limits of the reversed spline, R(v) = S(-v).
+    backward = BSpline(-curve.knots[::-1], values[::-1], k)
+    coefficients = np.empty((k + 1, 2, len(lengths), values.shape[1]))
     for m in range(k + 1):
-        scale = lengths ** m / math.factorial(m)
-        coefficients[k - m] = spline(breaks[:-1], nu=m) * scale[:, None]
-    return breaks, coefficients
+        scale = (lengths ** m / math.factorial(m))[:, None]
+        coefficients[k - m, 0] = forward(breaks[:-1], nu=m) * scale
+        coefficients[k - m, 1] = backward(-breaks[1:], nu=m) * scale * (-1) ** m
+    # Span i lies in knot interval [knots[j], knots[j + 1]), and its poles are j - k .. j.
+    j = np.searchsorted(curve.knots, breaks[:-1], side="right") - 1
+    window = np.lib.stride_tricks.sliding_window_view(np.abs(homogeneous), k + 1, axis=0)
+    largest = window.max(axis=-1)[j - k]
+    rounding = np.abs(coefficients[..., -1:]) * largest
+    return breaks, coefficients[..., :-1], rounding
