@@ -29,8 +29,11 @@ import numpy as np
 from . import bernstein as bz
 from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
 
+EPS = np.finfo(float).eps
 ROUNDING_RTOL = 1e-12         # a polynomial within this of its rounding bound, coefficient by
-                              # coefficient, is zero: N for a straight span, E for an arc
+                              # coefficient, is zero: E for an arc
+STRAIGHT_RTOL = 64 * EPS      # N this close to its bound (magnitudes and
+                              # first-order rounding of every factor) is zero: a straight span
 STRAIGHT_KAPPA = 1e-12        # |kappa| x the curve's size below this all over a span (a radius
                               # of 1e12 sizes) is straight: no float data resolves such turning
 CONSTANT_RTOL = 1e-9          # |kappa| this even over a span whose E vanishes: an arc
@@ -43,8 +46,11 @@ NOISE_PAIR_RTOL = 1e-9        # a max and a min next to each other whose curvatu
                               # well are one double root split by rounding: neither is real
 JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local |kappa|
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
-KAPPA_ROUNDING_EPS = 1e3 * np.finfo(float).eps   # a few thousand roundings of a value: the
-                              # margin of `_curvature_rounding`, as ROUNDING_RTOL's
+JUMP_ROUNDING_MARGIN = 1e3    # a jump at a knot must exceed this many times the rounding
+                              # bound of both one-sided kappas (`_curvature_rounding`)
+WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
+KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
+                              # added: 10..100 times the error seen) exceeds this is no answer
 STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
                               # direction of the first derivative that does not vanish
 GAUSS_POINTS = 16
@@ -115,12 +121,18 @@ class CurvatureField:
         self.planar = self.normal is not None
         self.beta = 1.0 if self.planar else 0.5
         self.rational = curve.rational
+        if curve.weights.max() > WEIGHT_RATIO_LIMIT * curve.weights.min():
+            raise ValueError(f"the weights run from {curve.weights.min():.3g} to "
+                             f"{curve.weights.max():.3g}: past a ratio of "
+                             f"{WEIGHT_RATIO_LIMIT:g} floating point cannot evaluate the curve; "
+                             "rebuild it with moderate weights")
         # Centre and scale to unit size: keeps the rational terms free of cancellation.
         local = (local - local.mean(axis=0)) / self.size
         _, taylor, rounding = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
                                                           curve.weights))
         self._taylor, self._taylor_bound = _span_local(taylor, rounding)
         self._feature_polynomials()
+        self._check_resolution()
         self.quadrature_cuts, self._cut_arc = self._arc_table()
         self.length = float(self._cut_arc[-1])
         self._inverse_arc = None   # the table at_arc_length builds on first use
@@ -163,7 +175,7 @@ class CurvatureField:
         e = _add(_scale(2 * self.beta, _mul(f1, d)), _scale(-3, _mul(f, d1)))
         if self.rational:
             e = _add(_mul(w[0], e), _scale(6, _mul(_mul(w[1], f), d)))
-        self.straight = _vanishes(n) | (_kappa_bound(n[0], d[0], w[0][0] if self.rational
+        self.straight = _vanishes(n, STRAIGHT_RTOL) | (_kappa_bound(n[0], d[0], w[0][0] if self.rational
                                                      else None) <= STRAIGHT_KAPPA)
         self.constant = self.straight | self._flat_at_checkpoints(_vanishes(e))
         self._n, self._n_bound = n if self.planar else (None, None)
@@ -420,8 +432,8 @@ class CurvatureField:
             ask = ~smooth
             if ask.any():
                 before, after, turn = (a[ask] for a in self.knot_jumps())
-                noise = (self._curvature_rounding(left[ask], 1.0)
-                         + self._curvature_rounding(right[ask], 0.0))
+                noise = JUMP_ROUNDING_MARGIN * (self._curvature_rounding(left[ask], 1.0)
+                                                + self._curvature_rounding(right[ask], 0.0))
                 local = np.maximum(np.abs(before), np.abs(after))
                 broken[ask] = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after)
                                                            > JUMP_RTOL * local + noise)
@@ -429,12 +441,15 @@ class CurvatureField:
         return self._broken
 
     def _curvature_rounding(self, spans, tau):
-        """A bound of the rounding error of kappa at span ends (`_local_at`'s value): the
-        errors of r' and r'' (from the coefficients' bounds, `_span_local`) propagated
-        through |r' x r''| / |r'|^3, times KAPPA_ROUNDING_EPS."""
-        tau = np.full(len(spans), tau)
+        """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local
+        positions tau (arrays, or one tau for all): the errors of r' and r'' from the
+        coefficients' bounds (`_span_local`) propagated through |r' x r''| / |r'|^3, to
+        first order in eps (a bound of each rounding, not of their pile-up over a long
+        computation)."""
+        spans = np.asarray(spans)
+        tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
+        side = (tau > 0.5).astype(int)
         r = self._derivatives(spans, tau, 2)
-        side = int(tau[0] > 0.5)
         bound = _horner(self._taylor_bound[:, side, spans], np.abs(tau - side)[:, None], 2)
         w = np.abs(_horner(self._taylor[:, side, spans], (tau - side)[:, None], 0)[0][:, -1])
         size = [np.linalg.norm(d, axis=-1) for d in r]
@@ -442,16 +457,48 @@ class CurvatureField:
         w_bound = [b[:, -1] for b in bound]
         r1_bound = (x_bound[1] + w_bound[1] * size[0]) / w
         r2_bound = (x_bound[2] + 2 * w_bound[1] * size[1] + w_bound[2] * size[0]) / w
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             kappa = np.abs(self._local_at(spans, tau, order=2)[0]) * self.size
             error = (r2_bound / size[1] ** 2 + 3 * kappa * r1_bound / size[1])
-        return np.where(np.isfinite(error), KAPPA_ROUNDING_EPS * error / self.size, np.inf)
+        error = np.where(np.isfinite(error), EPS * error / self.size, np.inf)
+        # Where r' is rounding noise (a cusp, a span shrunk to a point) kappa has no value.
+        return np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
+
+    def _check_resolution(self):
+        """Raises ValueError where floating point cannot give kappa to KAPPA_ROUNDING_LIMIT of
+        max(|kappa|, 1 / size) (weights spanning many orders of magnitude, a speed near
+        zero), at the ends and the inner Gauss nodes of every span: a number with no digits
+        is no answer, and neither is a span read from overflowing products.  A straight span
+        (kappa = 0 exactly) and a cusp (r' lost in rounding: its kappa is a limit, not a
+        value) are not asked."""
+        nodes = np.concatenate([[0.0], _check_x, [1.0]])
+        tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
+        index = np.repeat(np.arange(self.spans), len(nodes))
+        with np.errstate(invalid="ignore", over="ignore"):
+            kappa = np.abs(self._local_at(index, tau, order=2)[0])
+            error = self._curvature_rounding(index, tau)
+            relative = error / np.maximum(kappa, 1 / self.size)
+        # A straight span's kappa = 0 is exact (N vanishes), and a cusp's is no value.
+        speed = self._speed_at(index, tau)
+        relative = np.where(np.isfinite(kappa) & np.isfinite(speed), relative, np.inf)
+        relative = np.where(np.isnan(error) | self.straight[index], 0.0, relative)
+        worst = int(np.argmax(relative))
+        if relative[worst] > KAPPA_ROUNDING_LIMIT:
+            u = self.to_parameter(index[worst] + tau[worst])
+            weights = self.curve.weights
+            raise ValueError(
+                f"the curvature near u = {u:.10g} cannot be computed in floating point to "
+                f"{KAPPA_ROUNDING_LIMIT:g} (its rounding reaches {relative[worst]:.2g} of it): "
+                + (f"the weights run from {weights.min():.3g} to {weights.max():.3g}; "
+                   if self.rational else "")
+                + "rebuild the curve with moderate weights and no near-cusp")
 
     def _stalled(self, spans, tau):
-        """Whether r' vanishes (to STALL_RTOL of the first three derivatives) at span ends."""
-        r = self._derivatives(spans, np.full(len(spans), tau), 3)[1:]
+        """Whether r' vanishes (to STALL_RTOL of the first three derivatives) in spans at tau."""
+        r = self._derivatives(spans, np.broadcast_to(tau, np.shape(spans)), 3)[1:]
         size = sum(np.linalg.norm(d, axis=-1) for d in r)
-        return np.linalg.norm(r[0], axis=-1) <= STALL_RTOL * size
+        with np.errstate(invalid="ignore"):
+            return np.isfinite(size) & (np.linalg.norm(r[0], axis=-1) <= STALL_RTOL * size)
 
     def _end_tangent(self, spans, tau):
         """Tangent direction at a span end, as the one-sided limit: where r' vanishes there
@@ -625,7 +672,7 @@ def _dot(a, b):
     return _add(*(_mul(_component(a, k), _component(b, k)) for k in range(a[0].shape[-1])))
 
 
-def _vanishes(a):
+def _vanishes(a, rtol=ROUNDING_RTOL):
     """Spans on which the bounded polynomial is zero up to its rounding, coefficient-wise."""
-    small = np.abs(a[0]) <= ROUNDING_RTOL * a[1]
+    small = np.abs(a[0]) <= rtol * a[1]
     return small.reshape(small.shape[0], small.shape[1], -1).all(axis=(0, 2))

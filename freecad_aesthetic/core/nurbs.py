@@ -143,17 +143,20 @@ def span_polynomials(curve):
     one-sided derivatives at the span's end).  Evaluating each half of a span from its own
     end keeps the power form's rounding to about (3/2)^degree eps, not 3^degree eps.
     rounding, of the same shape, is the size of each coefficient's rounding error in units of
-    eps: what a change of eps x (the largest homogeneous pole of the span) in every pole can
-    do to it, from the derivatives of a spline whose coefficients alternate in sign (the
-    largest ones a unit coefficient vector makes).  A coefficient can be far smaller than its
-    rounding (the second derivative of a straight span) but never reliably so.
+    eps: what a relative change of eps in every homogeneous pole can do to it, from the
+    derivatives of the spline whose coefficients are the poles' sizes with alternating signs
+    (the largest a coefficient vector of those sizes makes).  A coefficient can be far smaller
+    than its rounding (the second derivative of a straight span) but never reliably so.
     """
     breaks = curve.breaks()
     lengths = np.diff(breaks)
     homogeneous = curve.homogeneous()
     k = curve.degree
-    alternating = np.where(np.arange(len(homogeneous)) % 2, -1.0, 1.0)
-    values = np.column_stack([homogeneous, alternating])
+    sign = np.where(np.arange(len(homogeneous)) % 2, -1.0, 1.0)
+    sizes = np.abs(homogeneous[:, :-1]).max(axis=1)
+    # Equal weights leave W's derivatives exactly 0: no rounding to bound there.
+    weight_sizes = homogeneous[:, -1] if curve.rational else np.zeros(len(sizes))
+    values = np.column_stack([homogeneous, sign * sizes, sign * weight_sizes])
     forward = BSpline(curve.knots, values, k)
     # Left limits at the span ends: right limits of the reversed spline, R(v) = S(-v).
     backward = BSpline(-curve.knots[::-1], values[::-1], k)
@@ -162,9 +165,6 @@ def span_polynomials(curve):
         scale = (lengths ** m / math.factorial(m))[:, None]
         coefficients[k - m, 0] = forward(breaks[:-1], nu=m) * scale
         coefficients[k - m, 1] = backward(-breaks[1:], nu=m) * scale * (-1) ** m
-    # Span i lies in knot interval [knots[j], knots[j + 1]), and its poles are j - k .. j.
-    j = np.searchsorted(curve.knots, breaks[:-1], side="right") - 1
-    window = np.lib.stride_tricks.sliding_window_view(np.abs(homogeneous), k + 1, axis=0)
-    largest = window.max(axis=-1)[j - k]
-    rounding = np.abs(coefficients[..., -1:]) * largest
-    return breaks, coefficients[..., :-1], rounding
+    dim = homogeneous.shape[1] - 1
+    rounding = np.abs(coefficients[..., np.r_[[-2] * dim, -1]])
+    return breaks, coefficients[..., :-2], rounding
