@@ -25,8 +25,9 @@ inside is put on the data's chord.  The segment's chord triangle has base angles
 and beta1 = tau - beta0 (end); the data's are theta0, theta1 (hermite.py).  With tau fixed the
 only unknown is phi0, and one equation remains: beta0(phi0) = theta0 for the segment run
 forwards, or beta0(phi0) = theta1 run backwards (P0 at its t1 end).  beta0 is sampled over phi0,
-its sampled local extrema refined, and every sign change bracketed and solved (brentq): all
-solutions, including the pairs that meet at a fold.  For fixed tau the feasible theta0 form
+its sampled local extrema refined (and, where its sampled steps dip, a fold narrower than a
+step opened by minimising its slope), and every sign change bracketed and solved (brentq):
+all solutions, including the pairs that meet at a fold.  For fixed tau the feasible theta0 form
 the interval [min beta0, max beta0] of each range (a continuous image of an interval), which
 gives the region of existence exactly (`angle_intervals`, `region_boundary`, `region_area`).
 By Vogt's theorem the end with the larger |kappa| has the larger base angle, so the segments
@@ -34,10 +35,13 @@ with |kappa| decreasing from P0 fill the half p < 1/2 of the (p, q) plane, and t
 symmetric about p = 1/2 (reversal) and the p axis (mirror).
 
 What the numbers say for c = 0 (tests/core/test_tcubic.py): a = 1 gives eq. (8) and a single
-solution (Meek and Walton); the region is the oval of eq. (9) for sqrt(6)/3 <= a <= 2.267
-(area pi (3 a^2 + 4) / (12 a^2)), beyond that it reaches outside; from a = 1.6955 the map from
-segments to (p, q) folds and some data has two solutions; the oval itself stops being convex
-at a = sqrt(8/3) = 1.633 (paper 000 puts all three "near 1.5").  Below sqrt(6)/3 the area
+solution (Meek and Walton); the region is the oval of eq. (9) for sqrt(6)/3 <= a <= 2.26722
+(area pi (3 a^2 + 4) / (12 a^2)), beyond that it reaches outside (first with segments from
+t0 = 0.02 turning by 2.05).  From a = 1.69536 the map from segments to (p, q) folds: short
+segments near t = 1.15 open it, where d log(rho) / d phi stops being monotone (for a short
+segment beta0 = tau / 2 + (tau^2 / 12) d log(rho) / d phi + O(tau^3)), and data inside a
+fold has three solutions (two on its edge).  The oval itself stops being convex at
+a = sqrt(8/3) = 1.633 (paper 000 puts all three "near 1.5").  Below sqrt(6)/3 the area
 drops at once (like the square root of sqrt(6)/3 - a), so the largest region is at sqrt(6)/3.
 With c != 0 one monotone range turns by more than pi and its region is unbounded.
 
@@ -63,6 +67,7 @@ ALPHA_SAMPLES = 33                # pointwise alpha samples per segment (its ran
 OPEN_END = 1e-9                   # turning angle kept clear of t = -+inf (a limit, not a point)
 A_SEARCH = np.geomspace(0.1, 10.0, 25)
 C_SEARCH = np.array([0.0, 0.125, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0])
+FOLD_STEP = 1e-5                  # central-difference step (of the domain) for a fold's slope
 SAME_SEGMENT = 1e-8               # poles this close (relative to the chord) are one solution
 _GAUSS16 = np.polynomial.legendre.leggauss(16)
 
@@ -145,9 +150,51 @@ def curvature_trend(t, a=1.0, c=0.0):
 
 
 def curvature_map(t, a, c):
-    """(alpha, trend) over any broadcast of t, a and c: the maps of paper 000's figs. 3, 6, 7
-    (t down, a across: curvature_map(t[:, None], a[None, :], c)) and 8 (c across)."""
-    return alpha(t, a, c), curvature_trend(t, a, c)
+    """(alpha, trend) over any broadcast of t, a >= 0 and c: the maps of paper 000's figs. 3,
+    6, 7 (t down, a across: curvature_map(t[:, None], a[None, :], c)) and 8 (c across, down to
+    a = 0, where the entries are the limit a -> 0+ of `zero_stretch_limit`)."""
+    t, a, c = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (t, a, c)))
+    if not np.all(a >= 0):
+        raise ValueError(f"the stretch a of a map must be >= 0 (0: the limit a -> 0+), got "
+                         f"{a[~(a >= 0)].flat[0]!r}")
+    zero = a == 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        values, trend = np.array(alpha(t, a, c)), np.array(curvature_trend(t, a, c))
+    if np.any(zero):
+        values[zero], trend[zero] = zero_stretch_limit(t[zero], c[zero])
+    return values, trend
+
+
+def zero_stretch_limit(t, c):
+    """(alpha, trend) in the limit a -> 0+, where the affine map itself is singular (X = 0).
+
+    alpha and the trend see kappa only through g = d log|kappa| / dt and the speed through
+    h = d log|r'| / dt, so kappa's factor a drops out; and Q = u^2 + 4 a^2 t^2 -> u^2 with
+    u = t^2 - 2 c t - 1.  Hence log|kappa| = log w - 3 log|u| + const (w = t^2 + 1) and
+    log|r'| = log|u| + const, and with m = 2 t u - 3 w u' (a cubic):
+
+        g = 2 t / w - 3 u' / u = m / (w u),   h = u' / u,
+        g' = 2 (1 - t^2) / w^2 - 3 (2 u - u'^2) / u^2,
+        alpha = (g' - g h) / g^2 = (2 (1 - t^2) u^2 - 3 (2 u - u'^2) w^2 - m u' w) / m^2,
+        trend = sign(u m)   (the quintic N of `extremum_polynomial` tends to 2 u m).
+
+    This is the LCG of the flattened curve, the line X = 0 run at speed 3 |u| with
+    |kappa| / a -> 2 w / (3 |u|^3); it tends to 3/4 as t -> +-inf, like every member.  The
+    line turns back at the roots t = c -+ sqrt(c^2 + 1) of u, and there the limit is not
+    uniform: for small a, |kappa| has a maximum within O(a) of each root (alpha runs through
+    -+inf) that tends to it.  At a root itself Q = 4 a^2 t^2, so g = 2 t / w - 3 / t stays
+    finite while g' ~ -3 u'^2 / (4 a^2 t^2) -> -inf: the pointwise limit is alpha = -inf
+    with trend -sign(t) (N = -8 a^2 t (t^2 + 3) there), which is what is returned; beside
+    the roots alpha -> 2/3 (s ~ (t - root)^2, rho ~ |t - root|^3 = s^(3/2)).  The curvature
+    extrema of the limit are the roots of u (maxima) and the real roots of m
+    (`curvature_extrema` with a = 0)."""
+    t, c = np.broadcast_arrays(np.asarray(t, dtype=float), np.asarray(c, dtype=float))
+    u, du, w = t * t - 2 * c * t - 1, 2 * t - 2 * c, t * t + 1
+    m = 2 * t * u - 3 * w * du
+    with np.errstate(divide="ignore", invalid="ignore"):
+        values = (2 * (1 - t * t) * u * u - 3 * (2 * u - du * du) * w * w - m * du * w) / (m * m)
+    cusp = u == 0
+    return np.where(cusp, -np.inf, values), np.where(cusp, -np.sign(t), np.sign(u * m))
 
 
 def arc_length(t0, t1, a=1.0, c=0.0, tol=1e-13):
@@ -193,8 +240,8 @@ def curvature_extrema(a=1.0, c=0.0):
     c = 0: eq. (7), t = 0 and, for a < sqrt(6)/3, t = +-sqrt((-(a^2+1) + sqrt(a^4-10a^2+9))/2)
     (evaluated in the cancellation-free form 2 (2 - 3a^2) / ((a^2+1) + sqrt(...))).
     Otherwise the simple real roots of the quintic N (1, 3 or 5 of them), polished by
-    Newton's method."""
-    _check_family(a, c)
+    Newton's method.  a = 0: the limit a -> 0+ (`zero_stretch_limit`), where N = 2 u m."""
+    _check_family(a, c, zero_stretch=True)
     if c == 0:
         if a >= A_CRITICAL:
             return [(0.0, "max")]
@@ -237,6 +284,7 @@ class MonotoneRange:
 
 def monotone_ranges(a=1.0, c=0.0):
     """The monotone ranges of the whole curve, in order of t."""
+    _check_family(a, c)
     extrema = curvature_extrema(a, c)
     ends = [-math.inf, *(t for t, _ in extrema), math.inf]
     trends = ["increasing" if kind == "max" else "decreasing" for _, kind in extrema]
@@ -290,9 +338,10 @@ def _domain(r, tau):
     return (lo, hi) if hi > lo else None
 
 
-def _refined_samples(f, lo, hi, n=SAMPLES, refine=True):
+def _refined_samples(f, lo, hi, n=SAMPLES, refine=True, folds=False):
     """Samples (x, f(x)) on [lo, hi], sorted, with (refine) the extremum near every interior
-    local extremum of the samples added: two roots meeting at a fold keep a sign change."""
+    local extremum of the samples added: two roots meeting at a fold keep a sign change.
+    folds: also open the folds too narrow for the samples to show (`_hidden_folds`)."""
     x = np.linspace(lo, hi, n)
     y = f(x)
     if not refine:
@@ -305,9 +354,35 @@ def _refined_samples(f, lo, hi, n=SAMPLES, refine=True):
                                method="bounded", options={"xatol": 1e-13})
         extra_x.append(best.x)
         extra_y.append(sign * best.fun)
+    if folds:
+        extra_x += _hidden_folds(f, x, steps)
+        extra_y += [float(f(v)) for v in extra_x[len(extra_y):]]
     x, y = np.append(x, extra_x), np.append(y, extra_y)
     order = np.argsort(x, kind="stable")
     return x[order], y[order]
+
+
+def _hidden_folds(f, x, steps):
+    """The local extrema of f inside sample steps where the samples run monotone: a fold
+    narrower than a step (as the map from segments to data opens, a = 1.69536 for c = 0)
+    shows only as a dip in |step|; there the slope (central differences) is minimised, and
+    if it changes sign its two roots, a local maximum and minimum of f, are returned."""
+    size = np.abs(steps)
+    dips = np.nonzero((size[1:-1] < size[:-2]) & (size[1:-1] < size[2:])
+                      & (steps[:-2] * steps[1:-1] > 0) & (steps[1:-1] * steps[2:] > 0))[0] + 1
+    h = FOLD_STEP * (x[-1] - x[0])
+    found = []
+    for i in dips:
+        sign = math.copysign(1.0, steps[i])
+
+        def slope(v):
+            return sign * float(f(v + h) - f(v - h)) / (2 * h)
+        lo, hi = x[i - 1] + h, x[i + 2] - h
+        best = minimize_scalar(slope, bounds=(lo, hi), method="bounded",
+                               options={"xatol": 1e-12})
+        if best.fun < 0 and slope(lo) > 0 and slope(hi) > 0:
+            found += [brentq(slope, lo, best.x, xtol=1e-15), brentq(slope, best.x, hi, xtol=1e-15)]
+    return found
 
 
 def _roots(f, x, y, target, exact=True):
@@ -376,9 +451,12 @@ def _segment(data, a, c, r, phi0, tau, backward, exact=True):
                    float(data.chord / abs(z[3])))
 
 
-def _check_family(a, c):
-    if not (np.isfinite(a) and a > 0):
-        raise ValueError(f"the stretch a must be a positive number, got {a!r}")
+def _check_family(a, c, zero_stretch=False):
+    """zero_stretch: a = 0 is allowed too (the limit a -> 0+ of the maps)."""
+    if not (np.isfinite(a) and (a > 0 or (zero_stretch and a == 0))):
+        raise ValueError(f"the stretch a must be a positive number, got {a!r}"
+                         + (" (a = 0 has no curve: X = 0; its maps are the limit a -> 0+)"
+                            if a == 0 else ""))
     if not np.isfinite(c):
         raise ValueError(f"the shear c must be a finite number, got {c!r}")
 
@@ -425,7 +503,7 @@ def _solve(data, a, c, exact=True):
 
         def f(phi0):
             return _start_angle(phi0, tau, a, c)
-        x, y = _refined_samples(f, *domain, refine=exact)
+        x, y = _refined_samples(f, *domain, refine=exact, folds=exact)
         for backward, target in ((False, th0), (True, th1)):
             for phi0 in _roots(f, x, y, target, exact):
                 seg = _segment(data, a, c, r, phi0, tau, backward, exact)
@@ -567,7 +645,7 @@ def region_boundary(a=1.0, c=0.0, samples=100):
     per monotone range and direction; the region is their union and its mirror in q.
 
     Each outline runs along the least start angle as the turning grows and back along the
-    largest (for the range t >= 0 and sqrt(6)/3 <= a <= 2.267 the least one is eq. (9), the
+    largest (for the range t >= 0 and sqrt(6)/3 <= a <= 2.26722 the least one is eq. (9), the
     segments that start at t = 0).  A range that turns by more than pi reaches infinity: its outline
     stops at a turning of pi (1 - 1e-3)."""
     lobes = []
