@@ -31,6 +31,7 @@ MAX_LEGEND_PIECES = 4        # more pieces: their alphas are labelled on the alp
 MAX_ALPHA_LABELS = 12
 MIN_LABELLED_PIECE = 0.1     # fraction of the arc length a piece needs for its alpha label
 MAX_NAMED_REPORTS = 8
+A_FIG4_MIDDLE = 0.8165       # just above sqrt(6)/3: fig. 4's curves round the critical stretch
 
 
 def painted_colours(report, sample):
@@ -86,6 +87,45 @@ def save_analysis_png(path, reports, size=(15, 4.6), dpi=110, unit="mm"):
     figure = Figure(figsize=size, dpi=dpi, constrained_layout=True)
     FigureCanvasAgg(figure)
     draw_analysis(figure, reports, unit)
+    figure.savefig(path)
+    return path
+
+
+def draw_family(figure, stretches=(0.5, A_FIG4_MIDDLE, 1.0, 2.0), c=0.0, t_range=(-3.0, 3.0),
+                samples=401):
+    """Paper 000's fig. 4: the curves of the affine T-cubic for each stretch a (shear c) side
+    by side, painted by pointwise alpha and the curvature trend (the scheme above), the
+    curvature extrema marked; into `figure` (cleared first).  Returns the axes."""
+    from .core import tcubic
+    figure.clear()
+    t, points, alpha, trend, extrema = tcubic.painted_family(stretches, c, t_range, samples)
+    axes = np.atleast_1d(figure.subplots(1, len(points)))
+    for ax, a, xy, values, signs, marks in zip(axes, np.atleast_1d(stretches), points, alpha,
+                                               trend, extrema):
+        piece = np.concatenate([[0], np.cumsum(np.diff(signs) != 0)])   # colours jump there
+        colours = aesthetic_colours(values, signs)
+        _add_painted(ax, [_segments(xy[:, 0], xy[:, 1], piece, colours)])
+        if marks:
+            at = tcubic.point(np.array([x for x, _ in marks]), a, c)
+            ax.plot(*at.T, linestyle="none", marker="o", markersize=6,
+                    color=FEATURE_COLOURS["max"], markeredgecolor="white", zorder=5)
+        ax.autoscale_view()
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(f"a = {a:.3g}, c = {c:.3g}", fontsize=9)
+        ax.tick_params(labelsize=7)
+        ax.grid(True, linewidth=0.4, alpha=0.5)
+    return axes
+
+
+def save_family_png(path, stretches=(0.5, A_FIG4_MIDDLE, 1.0, 2.0), c=0.0, size=None, dpi=110,
+                    **options):
+    """Write draw_family's curves to a PNG file, headless (Agg canvas, no pyplot, no Qt)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    count = len(np.atleast_1d(stretches))
+    figure = Figure(figsize=size or (3.2 * count, 3.6), dpi=dpi, constrained_layout=True)
+    FigureCanvasAgg(figure)
+    draw_family(figure, stretches, c, **options)
     figure.savefig(path)
     return path
 

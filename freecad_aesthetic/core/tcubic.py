@@ -197,6 +197,22 @@ def zero_stretch_limit(t, c):
     return np.where(cusp, -np.inf, values), np.where(cusp, -np.sign(t), np.sign(u * m))
 
 
+def painted_family(stretches, c=0.0, t_range=(-3.0, 3.0), samples=401):
+    """Fig. 4's data: the curves of the family for each stretch a > 0 (c fixed) over t_range,
+    with pointwise alpha and the trend at each point (for `plots.draw_family`).  Returns
+    (t (n,), points (k, n, 2), alpha (k, n), trend (k, n), extrema: k lists of (t, kind)
+    inside t_range)."""
+    stretches = np.atleast_1d(np.asarray(stretches, dtype=float))
+    for a in stretches:
+        _check_family(a, c)
+    t = np.linspace(*t_range, samples)
+    alpha, trend = curvature_map(t[None, :], stretches[:, None], c)
+    points = point(t[None, :], 1.0, c) * np.stack([stretches, np.ones_like(stretches)], -1)[:, None]
+    extrema = [[(x, kind) for x, kind in curvature_extrema(a, c) if t[0] <= x <= t[-1]]
+               for a in stretches]
+    return t, points, alpha, trend, extrema
+
+
 def arc_length(t0, t1, a=1.0, c=0.0, tol=1e-13):
     """Arc length from t0 to t1: (t^3 + 3 t) between them for a = 1, c = 0, else composite
     16-point Gauss-Legendre on panels halved until two levels agree to tol (relative)."""

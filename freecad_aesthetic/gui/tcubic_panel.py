@@ -30,11 +30,16 @@ except ImportError:      # matplotlib < 3.5
 
 A_RANGE = (0.05, 20.0)         # the a slider is logarithmic over it; both ranges hold
 C_RANGE = (-5.0, 5.0)          # what the automatic mode finds (core tcubic A_SEARCH, C_SEARCH)
+MAPS_A_RANGE = (0.0, A_RANGE[1])   # the maps have a limit at a = 0 (fig. 8), segments do not
 SLIDER_STEPS = 1000
 PREVIEW_DELAY_MS = 40          # a dragged slider recomputes once per pause, not per pixel
 PANEL_WIDTH = 420             # the lamp's message and the plot need it
 LAMP = {True: "#1e9e3a", False: "#d0302a"}
-REGION_FILL = "#9fc8ea"
+# Fig. 5 tells the two monotone ranges of t > 0 (a < sqrt(6)/3) apart: (fill, edge, legend)
+# for a range reaching t = +-inf (large |t|) and for one between two extrema (small |t|).
+REGION_STYLES = {True: ("#9fc8ea", "#2a5d8a", "range to t = ±∞ (large |t|)"),
+                 False: ("#f2c14e", "#9a6a00", "range between extrema (small |t|)")}
+UNBOUNDED_VIEW = ((-1.0, 2.0), (0.0, 1.5))   # (p, q) shown of a lobe that reaches infinity
 MAPS_NAME = "AestheticTCubicMaps"
 MAPS_SIZE = (1000, 470)        # width, height of a new maps dock: two maps side by side
 MAP_T = (-4.0, 4.0)
@@ -57,14 +62,28 @@ def tangent_intersection(obj):
 
 
 def draw_region(axes, a, c, point=None, feasible=None):
-    """Fig. 5: the region of existence for (a, c) in the (p, q) plane (q >= 0 half), and the
-    data's tangent intersection `point` coloured by `feasible`."""
+    """Fig. 5: the region of existence for (a, c) in the (p, q) plane (q >= 0 half), each lobe
+    coloured by its monotone range (`REGION_STYLES`), and the data's tangent intersection
+    `point` coloured by `feasible`.  The view holds every bounded lobe whole; a lobe that
+    reaches infinity (a range turning by more than pi) is shown over `UNBOUNDED_VIEW`."""
     axes.clear()
+    shown = [np.array([[0.0, 0.0], [1.0, 0.0]])]
+    unbounded, labelled = False, set()
     for lobe in tcubic.region_boundary(a, c, samples=60):
-        axes.fill(*lobe.outline.T, color=REGION_FILL, alpha=0.45, lw=0)
-        axes.plot(*lobe.outline.T, color="#2a5d8a", lw=0.8)
+        r = lobe.monotone_range
+        outer = math.inf in (abs(r.t_lo), abs(r.t_hi))
+        fill, edge, label = REGION_STYLES[outer]
+        axes.fill(*lobe.outline.T, color=fill, alpha=0.55, lw=0,
+                  label=None if outer in labelled else label)
+        axes.plot(*lobe.outline.T, color=edge, lw=0.8)
+        labelled.add(outer)
+        if r.phi_hi - r.phi_lo > math.pi * (1 + 1e-12):
+            unbounded = True
+        else:
+            shown.append(lobe.outline)
+    if unbounded:
+        shown.append(np.array(UNBOUNDED_VIEW).T)
     axes.plot([0, 1], [0, 0], color="k", lw=1.5)
-    top = 1.0
     if point is not None:
         p, q = point
         axes.plot([0, p, 1], [0, q, 0], color="#555555", lw=0.8, ls="--")
@@ -72,13 +91,18 @@ def draw_region(axes, a, c, point=None, feasible=None):
                   color=LAMP[bool(feasible)] if feasible is not None else "#888888")
         axes.annotate(f"(p, q) = ({p:.3f}, {q:.3f})", (p, q), textcoords="offset points",
                       xytext=(8, 6), fontsize=8)
-        top = max(top, 1.25 * q)
-    axes.set_xlim(-0.35, 1.35)
-    axes.set_ylim(0, top)
+        shown.append(np.array([[p, q]]))
+    (p_lo, q_lo), (p_hi, q_hi) = np.vstack(shown).min(axis=0), np.vstack(shown).max(axis=0)
+    pad = 0.05 * max(p_hi - p_lo, q_hi - q_lo)
+    axes.set_xlim(p_lo - pad, p_hi + pad)
+    axes.set_ylim(0, q_hi + pad)
     axes.set_aspect("equal", adjustable="datalim")
     axes.set_xlabel("p")
     axes.set_ylabel("q")
-    axes.set_title(f"Region of existence, a = {a:.3g}, c = {c:.3g}", fontsize=9)
+    axes.set_title(f"Region of existence, a = {a:.3g}, c = {c:.3g}"
+                   + (" (unbounded)" if unbounded else ""), fontsize=9)
+    if len(labelled) > 1:
+        axes.legend(fontsize=7, loc="upper right")
     axes.grid(True, lw=0.3)
 
 
@@ -125,7 +149,8 @@ def draw_map(axes, fixed, over, segment=None, samples=MAP_SAMPLES):
     axes.set_xlabel("a (stretch)" if over == "a" else "c (shear)")
     axes.set_ylabel("t")
     axes.set_title(f"α and monotonicity over (a, t), c = {fixed:.3g}" if over == "a" else
-                   f"α and monotonicity over (c, t), a = {fixed:.3g}", fontsize=9)
+                   f"α and monotonicity over (c, t), a = {fixed:.3g}"
+                   + (" (the limit a → 0+)" if fixed == 0 else ""), fontsize=9)
 
 
 # -- the task panel ---------------------------------------------------------------------------
@@ -309,7 +334,7 @@ class MapsPanel(QtGui.QDockWidget):
         self.canvas.setMinimumSize(520, 300)
         self.map_a, self.map_c = self.figure.subplots(1, 2)
         self.c_box, self.a_box = QtGui.QDoubleSpinBox(), QtGui.QDoubleSpinBox()
-        for box, span, value in ((self.c_box, C_RANGE, 0.0), (self.a_box, A_RANGE, 1.0)):
+        for box, span, value in ((self.c_box, C_RANGE, 0.0), (self.a_box, MAPS_A_RANGE, 1.0)):
             box.setRange(*span)
             box.setDecimals(3)
             box.setSingleStep(0.05)

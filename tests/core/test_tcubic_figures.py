@@ -205,3 +205,20 @@ def test_the_region_leaves_the_eq9_oval_between_2_2671_and_2_2673():
             assert np.argmin(angles) == 0
             assert lo == pytest.approx(oval, abs=1e-13)
             assert not tcubic.feasible(*triangle(oval - 1e-8, OVAL_TAU), a)
+
+
+# -- fig. 4: the curves painted by alpha ----------------------------------------------------------
+def test_painted_family_is_the_hand_written_curve_with_its_alpha_and_trend():
+    t, points, alpha, trend, extrema = tcubic.painted_family([0.5, 1.0, 2.0], 0.0, (-3, 3), 201)
+    assert points.shape == (3, 201, 2) and alpha.shape == trend.shape == (3, 201)
+    for a, xy, signs in zip([0.5, 1.0, 2.0], points, trend):
+        np.testing.assert_allclose(xy, tcubic_point(t, a, 0.0).T, atol=1e-12 * 30)
+        np.testing.assert_array_equal(signs, np.sign(tcubic_extremum_function(t, a, 0.0)))
+    away = np.abs(t) > 0.05
+    np.testing.assert_allclose(alpha[1][away], 0.75 - 0.25 / t[away] ** 2, rtol=1e-12)
+    pair = math.sqrt(2 * (2 - 0.75) / (1.25 + math.sqrt(0.0625 - 2.5 + 9)))   # eq. (7), a = 1/2
+    assert [kind for _, kind in extrema[0]] == ["max", "min", "max"]
+    np.testing.assert_allclose([x for x, _ in extrema[0]], [-pair, 0, pair], atol=1e-12)
+    assert extrema[1] == extrema[2] == [(0.0, "max")]
+    with pytest.raises(ValueError, match="stretch"):
+        tcubic.painted_family([1.0, 0.0])

@@ -115,3 +115,30 @@ def test_save_analysis_png_writes_the_figure(tmp_path):
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     width, height = np.frombuffer(path.read_bytes()[16:24], dtype=">u4")
     assert (width, height) == (500, 150)
+
+
+def test_family_curves_painted_by_the_closed_form_alpha(tmp_path):
+    """Fig. 4: one plot per stretch; for a = 1 every painted piece lies on the T-cubic and
+    has the scheme's colour of alpha = 3/4 - 1/(4 t^2) (mean of its two ends), light where
+    |kappa| grows with t (t < 0), saturated beyond the maximum at t = 0."""
+    from freecad_aesthetic.core.colours import aesthetic_colours
+    figure = Figure(figsize=(8, 4), dpi=60)
+    FigureCanvasAgg(figure)
+    axes = plots.draw_family(figure, (1.0, 2.0), t_range=(-2.5, 2.5), samples=101)
+    assert len(axes) == 2 and axes[0].get_title() == "a = 1, c = 0"
+    painted = [c for c in axes[0].collections if isinstance(c, LineCollection)][1]
+    ends = np.array(painted.get_segments())                       # (pieces, 2, 2)
+    t = np.linspace(-2.5, 2.5, 101)
+    curve = np.column_stack([3 * t ** 2 - 9, -t ** 3 + 3 * t])
+    index = np.argmin(np.linalg.norm(ends[:, :, None, :] - curve, axis=-1), axis=-1)
+    np.testing.assert_allclose(ends, curve[index], atol=1e-12)
+    assert np.all(index[:, 1] == index[:, 0] + 1) and len(ends) == 98   # none touches t = 0
+    ta = t[index]
+    alpha = 0.75 - 0.25 / ta ** 2
+    expected = (aesthetic_colours(alpha[:, 0], np.sign(-ta[:, 0]))
+                + aesthetic_colours(alpha[:, 1], np.sign(-ta[:, 1]))) / 2
+    np.testing.assert_allclose(painted.get_colors()[:, :3], expected, atol=1e-12)
+    marks = [ln for ln in axes[0].lines if ln.get_marker() == "o"]
+    assert len(marks) == 1 and list(marks[0].get_xydata()[0]) == [-9.0, 0.0]   # t = 0
+    path = plots.save_family_png(tmp_path / "fig4.png", (0.5, 1.0), dpi=40)
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
