@@ -91,7 +91,7 @@ def save_analysis_png(path, reports, size=(15, 4.6), dpi=110, unit="mm"):
     return path
 
 
-def draw_family(figure, stretches=(0.5, A_FIG4_MIDDLE, 1.0, 2.0), c=0.0, t_range=(-3.0, 3.0),
+def draw_family(figure, stretches=(0.5, A_FIG4_MIDDLE, 1.0, 2.0), c=0.0, t_range=(-2.5, 2.5),
                 samples=401):
     """Paper 000's fig. 4: the curves of the affine T-cubic for each stretch a (shear c) side
     by side, painted by pointwise alpha and the curvature trend (the scheme above), the

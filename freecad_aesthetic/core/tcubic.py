@@ -197,7 +197,7 @@ def zero_stretch_limit(t, c):
     return np.where(cusp, -np.inf, values), np.where(cusp, -np.sign(t), np.sign(u * m))
 
 
-def painted_family(stretches, c=0.0, t_range=(-3.0, 3.0), samples=401):
+def painted_family(stretches, c=0.0, t_range=(-2.5, 2.5), samples=401):
     """Fig. 4's data: the curves of the family for each stretch a > 0 (c fixed) over t_range,
     with pointwise alpha and the trend at each point (for `plots.draw_family`).  Returns
     (t (n,), points (k, n, 2), alpha (k, n), trend (k, n), extrema: k lists of (t, kind)

@@ -7,8 +7,9 @@ with the data's tangent intersection (p, q) marked.  OK commits the transaction 
 opened, Cancel aborts it: the object and every change made in the panel are one undo step.
 
 MapsPanel (a dock): pointwise alpha and the curvature trend of the affine T-cubic over (a, t)
-for a given c (figs. 3, 6, 7) and over (c, t) for a given a (fig. 8), in paper 000's colours,
-with the curvature extrema drawn over them.
+for a given c (figs. 3, 6, 7) and over (c, t) for a given a >= 0 (fig. 8; a = 0 is the limit
+a -> 0+, core tcubic.zero_stretch_limit), in paper 000's colours, with the curvature extrema
+drawn over them; or (Curves) the curves themselves painted in those colours (fig. 4).
 """
 import math
 
@@ -19,6 +20,7 @@ from PySide import QtCore, QtGui
 import FreeCAD
 import FreeCADGui
 
+from .. import plots
 from ..core import tcubic
 from ..core.colours import aesthetic_colours
 from ..core.hermite import hermite_data
@@ -42,6 +44,7 @@ REGION_STYLES = {True: ("#9fc8ea", "#2a5d8a", "range to t = ±∞ (large |t|)"),
 UNBOUNDED_VIEW = ((-1.0, 2.0), (0.0, 1.5))   # (p, q) shown of a lobe that reaches infinity
 MAPS_NAME = "AestheticTCubicMaps"
 MAPS_SIZE = (1000, 470)        # width, height of a new maps dock: two maps side by side
+FIG4_STRETCHES = (0.5, plots.A_FIG4_MIDDLE, 1.0, 2.0)
 MAP_T = (-4.0, 4.0)
 MAP_A = (0.1, 3.0)
 MAP_SAMPLES = 291         # a step of 0.01 over MAP_A: a = 1 is a column
@@ -332,7 +335,7 @@ class MapsPanel(QtGui.QDockWidget):
         self.figure = Figure(figsize=(10, 4), constrained_layout=True)
         self.canvas = FigureCanvasQTAgg(self.figure)
         self.canvas.setMinimumSize(520, 300)
-        self.map_a, self.map_c = self.figure.subplots(1, 2)
+        self.map_a = self.map_c = None     # the two maps' axes, while they are shown
         self.c_box, self.a_box = QtGui.QDoubleSpinBox(), QtGui.QDoubleSpinBox()
         for box, span, value in ((self.c_box, C_RANGE, 0.0), (self.a_box, MAPS_A_RANGE, 1.0)):
             box.setRange(*span)
@@ -346,6 +349,12 @@ class MapsPanel(QtGui.QDockWidget):
         controls.addSpacing(20)
         controls.addWidget(QtGui.QLabel("Right map: a ="))
         controls.addWidget(self.a_box)
+        controls.addSpacing(20)
+        self.curves = QtGui.QCheckBox("Curves (fig. 4)")
+        self.curves.setToolTip("The curves for a = " + ", ".join(f"{a:g}" for a in FIG4_STRETCHES)
+                               + " at the left map's c, painted in the maps' colours")
+        self.curves.toggled.connect(lambda _: self.redraw())
+        controls.addWidget(self.curves)
         controls.addStretch(1)
         close = QtGui.QPushButton("Close")
         close.clicked.connect(self.close)
@@ -372,6 +381,13 @@ class MapsPanel(QtGui.QDockWidget):
 
         def same(x, y):
             return abs(x - y) < 10 ** -self.a_box.decimals()
+        self.figure.clear()
+        if self.curves.isChecked():
+            self.map_a = self.map_c = None
+            plots.draw_family(self.figure, FIG4_STRETCHES, c)
+            self.canvas.draw_idle()
+            return
+        self.map_a, self.map_c = self.figure.subplots(1, 2)
         draw_map(self.map_a, c, "a", (bar[0], *bar[2:]) if bar and same(bar[1], c) else None)
         draw_map(self.map_c, a, "c", (bar[1], *bar[2:]) if bar and same(bar[0], a) else None)
         self.map_a.axvline(a, color="w", ls="--", lw=0.8)

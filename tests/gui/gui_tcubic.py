@@ -12,6 +12,8 @@ import math
 import os
 import sys
 
+import numpy as np
+
 import FreeCAD
 import FreeCADGui
 import Part
@@ -22,7 +24,9 @@ from gui_harness import (OUTPUT, check, close_start_page, frame_from_top, g1_err
                          screenshot, settle, start, task_button, window)
 
 SCREENSHOTS = {name: (os.path.join(OUTPUT, name),)      # `make screenshots` copies them to docs/
-               for name in ("screenshot-tcubic.png", "screenshot-tcubic-maps.png")}
+               for name in ("screenshot-tcubic.png", "screenshot-tcubic-maps.png",
+                            "screenshot-tcubic-region.png", "screenshot-tcubic-maps-a0.png",
+                            "screenshot-tcubic-fig4.png")}
 SEGMENT, MAPS = "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps"
 G1_RTOL = 1e-9
 V = FreeCAD.Vector
@@ -162,6 +166,29 @@ def run():
     check("infeasible a: red lamp, message, empty shape", tcubic_panel.LAMP[False]
           in lamp.styleSheet() and not obj.Feasible and obj.Shape.isNull()
           and "outside the region" in obj.Status, obj.Status)
+    # Fig. 5 below sqrt(6)/3: the two monotone ranges of t > 0 in two colours, none clipped.
+    a_slider.setValue(tcubic_panel._a_to_slider(0.7))
+    settle(0.6)
+    fills = {tuple(round(v, 6) for v in patch.get_facecolor()[:3]) for patch in axes.patches}
+    check("region at a = 0.7: two colours, one per monotone range", len(fills) == 2
+          and "between extrema" in " ".join(t.get_text() for t in axes.get_legend().get_texts()),
+          fills)
+    (x0, x1), (y0, y1) = axes.get_xlim(), axes.get_ylim()
+    outlines = np.vstack([patch.get_xy() for patch in axes.patches])
+    check("region at a = 0.7: no lobe clipped", x0 < outlines[:, 0].min()
+          and outlines[:, 0].max() < x1 and y0 <= outlines[:, 1].min()
+          and outlines[:, 1].max() < y1, ((x0, x1, y0, y1), outlines.min(0), outlines.max(0)))
+    check("region screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-region.png"]))
+    c_box, c_before = boxes[1], boxes[1].value()
+    c_box.setValue(0.0)
+    a_slider.setValue(tcubic_panel._a_to_slider(1.0))
+    settle(0.6)
+    outlines = np.vstack([patch.get_xy() for patch in axes.patches])
+    check("region at a = 1, c = 0: eq. (8)'s lobes whole (p from -1/2 to 3/2)",
+          axes.get_xlim()[0] < -0.5 and axes.get_xlim()[1] > 1.5
+          and outlines[:, 0].min() < -0.49 and outlines[:, 0].max() > 1.49,
+          (axes.get_xlim(), outlines.min(0), outlines.max(0), obj.A, obj.C))
+    c_box.setValue(c_before)
     a_slider.setValue(tcubic_panel._a_to_slider(0.9))
     settle(0.6)
     check("back to feasible", obj.Feasible and g1_error(obj, p0, t0, p1, t1) < G1_RTOL)
@@ -236,6 +263,7 @@ def run():
     # c = 0): alpha = 3/4 - 1/(4 t^2), |kappa| decreasing for t > 0 and increasing for t < 0.
     dock.show_family(1.0, 0.0)
     settle(0.5)
+    left, right = dock.figure.axes[:2]      # a redraw makes the maps' axes anew
     image = left.images[0]
     extent = image.get_extent()
     array = image.get_array()
@@ -265,6 +293,33 @@ def run():
           sum(y == 0 for _, y in dots) == len(left.images[0].get_array()[0]),
           f"{len(dots)} dots, largest miss {max(misses, default=None)}")
     check("right map drawn", len(right.images) == 1)
+    # Fig. 8 at a = 0: the spin box goes down to 0, the map is the limit a -> 0+, with the
+    # maxima where the flattened curve turns back (t = c -+ sqrt(c^2 + 1)).
+    dock.a_box.setValue(0.0)
+    settle(0.5)
+    left, right = dock.figure.axes[:2]
+    dots = [ln for ln in right.lines if ln.get_marker() == "."]
+    c_dots, t_dots = dots[0].get_data() if dots else ([], [])
+    misses = [min(abs(t - (c - sign * math.hypot(c, 1))) for t, x in zip(t_dots, c_dots)
+                  if x == c) for c in set(c_dots) for sign in (1, -1)]
+    check("maps at a = 0: the limit", dock.a_box.value() == 0.0 and len(right.images) == 1
+          and "a → 0+" in right.get_title() and misses and max(misses) < 1e-9,
+          (dock.a_box.value(), right.get_title(), max(misses, default=None)))
+    check("maps at a = 0: no NaN colour", np.isfinite(right.images[0].get_array()).all())
+    check("maps screenshot at a = 0 saved",
+          screenshot(SCREENSHOTS["screenshot-tcubic-maps-a0.png"]))
+    # Fig. 4: the curves painted in the same colours, for the left map's c.
+    dock.curves.setChecked(True)
+    settle(0.5)
+    curves = dock.figure.axes
+    check("curves (fig. 4): one painted plot per stretch", len(curves) == len(
+        tcubic_panel.FIG4_STRETCHES) and all(len(ax.collections) == 2 for ax in curves)
+        and all(f"c = {dock.c_box.value():.3g}" in ax.get_title() for ax in curves),
+        [ax.get_title() for ax in curves])
+    check("fig. 4 screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-fig4.png"]))
+    dock.curves.setChecked(False)
+    settle(0.3)
+    check("maps back", len(dock.figure.axes) == 2 and dock.map_c is dock.figure.axes[1])
     dock.show_family(obj.A, obj.C, tuple(obj.TRange))
     check("maps screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-maps.png"])
           and all(os.path.getsize(p) > 50000 for p in SCREENSHOTS["screenshot-tcubic-maps.png"]))
