@@ -392,11 +392,15 @@ def test_meek_walton_the_tcubic_solution_is_unique():
         assert np.abs(result.segment.poles[:, :2] - expected).max() < 1e-9 * np.ptp(expected)
 
 
-def test_a_fold_gives_two_solutions_and_the_rule_picks_the_straightest_lcg():
-    """a = 3 folds the map (t0, t1) -> (p, q): the known segment has a twin."""
+def test_a_fold_gives_three_solutions_and_the_rule_picks_the_straightest_lcg():
+    """a = 3 folds the map (t0, t1) -> (p, q): inside the fold the known segment has two
+    twins, each interpolating the data within one monotone range."""
     data, _ = segment_data(0.5, 5.5, 3.0, 0.0)
     result = tcubic.hermite(*data, a=3.0, c=0.0)
-    assert len(result.solutions) >= 2
+    assert len(result.solutions) == 3
+    for segment in result.solutions:
+        assert_interpolates(segment, data)
+        assert_inside_one_monotone_range(segment)
     spreads = [np.ptp(tcubic.alpha(np.linspace(*s.t_range, 2001), 3.0, 0.0))
                for s in result.solutions]
     assert np.argmin(spreads) == 0
@@ -448,7 +452,8 @@ def test_eq9_is_the_curve_of_segments_from_t0_0(a):
 
 @pytest.mark.parametrize("a", [1.0, 0.9, 1.2, 1.6, 2.0])
 def test_region_is_the_eq9_oval(a):
-    """a = 1: Meek and Walton's eq. (8); up to a ~ 2.27 the region stays inside eq. (9)."""
+    """a = 1: Meek and Walton's eq. (8); up to a = 2.26722 the region stays inside eq. (9)
+    (test_tcubic_figures pins that threshold)."""
     for angle in [0.15, 0.6, 1.2, math.pi / 2, 2.0, 2.6, 3.0]:
         r = eq9_radius(angle, a)
         for factor, inside in ((0.999, True), (1.001, False)):
