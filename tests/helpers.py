@@ -182,10 +182,13 @@ def profile_problems(report, magnitude, samples=48, rtol=1e-7, error=None, blind
         touching.append((first, last))
     for e in report.extrema:
         j = int(np.searchsorted(cuts, e.u))
-        if j == 0 or j >= len(cuts) - 1 or cuts[j] != e.u:
+        if j == 0 and e.u == cuts[0]:   # at the seam of a closed curve: it wraps round
+            j = len(touching)
+        elif j >= len(cuts) - 1 or cuts[j] != e.u:
             problems.append(f"extremum at {e.u!r} is not an interior feature")
             continue
-        (k_left, err_left), (k_right, err_right) = touching[j - 1][1], touching[j][0]
+        (k_left, err_left) = touching[j - 1][1]
+        (k_right, err_right) = touching[j % len(touching)][0]
         around = np.concatenate([k_left, k_right])
         k = magnitude(e.u)
         if not around.size or not np.isfinite(k):

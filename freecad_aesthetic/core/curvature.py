@@ -372,7 +372,38 @@ class CurvatureField:
 
     def knot_jumps(self):
         """For each interior knot: (kappa before, kappa after, tangent turn in radians)."""
-        left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
+        return self._jumps(np.arange(self.spans - 1), np.arange(1, self.spans))
+
+    def seam(self, boundaries, trends):
+        """What a closed curve does at its seam, checked like an interior knot: (kind, kappa
+        before, kappa after, tangent turn), kind 'max', 'min', 'inflection', 'discontinuity'
+        or None; None throughout for an open curve.  boundaries, trends: from `features`."""
+        if not self.curve.closed:
+            return None, None, None, None
+        before, after, turn = (float(x[0]) for x in self._jumps([self.spans - 1], [0]))
+        if self._broken(before, after, turn):
+            return "discontinuity", before, after, turn
+        i, tau = self._locate_spans([(boundaries[-2] + boundaries[-1]) / 2,
+                                     (boundaries[0] + boundaries[1]) / 2])
+        side = np.where(self.straight[i], 0, np.sign(self._local_at(i, tau, order=2)[0]))
+        kind = None
+        if self.planar and side[0] * side[1] < 0:
+            kind = "inflection"
+        elif (trends[-1], trends[0]) == (1, -1):
+            kind = "max"
+        elif (trends[-1], trends[0]) == (-1, 1):
+            kind = "min"
+        return kind, before, after, turn
+
+    def _broken(self, before, after, turn):
+        """Whether curvature or the tangent jumps, given knot_jumps' values."""
+        local = np.maximum(np.abs(before), np.abs(after))
+        return (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local
+                                            + 1e-12 / self.size)
+
+    def _jumps(self, left, right):
+        """(kappa at the end of spans left, at the start of spans right, tangent turn)."""
+        left, right = np.asarray(left), np.asarray(right)
         before = self._local_at(left, np.ones(len(left)), order=2)[0]
         after = self._local_at(right, np.zeros(len(right)), order=2)[0]
         ta, tb = self._end_tangent(left, 1.0), self._end_tangent(right, 0.0)
@@ -412,10 +443,7 @@ class CurvatureField:
         kappa, g = self._local_at(i, tau)[:2]
         side = np.where(self.straight[i], 0, np.sign(kappa))
         trend = np.where(self.constant[i] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
-        before, after, turn = self.knot_jumps()
-        local = np.maximum(np.abs(before), np.abs(after))
-        broken = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local + 1e-12
-                                              / self.size)
+        broken = self._broken(*self.knot_jumps())
         inner = np.arange(1, len(cuts) - 1)
         v = cuts[inner]
         knot = np.where(v == np.floor(v), v.astype(int) - 1, -1)   # -1: not at a knot

@@ -15,9 +15,11 @@ class NurbsCurve:
 
     knots is the flat knot vector, len(poles) + degree + 1 long; the curve is defined on
     [knots[degree], knots[-degree - 1]].  Clamped, unclamped and repeated knots all work.
+    closed: the curve is one whole period of a periodic curve, so the ends of its domain are
+    one point, the seam, which the analysis checks like an interior knot.
     """
 
-    def __init__(self, degree, knots, poles, weights=None):
+    def __init__(self, degree, knots, poles, weights=None, closed=False):
         poles = np.asarray(poles, dtype=float)
         knots = np.asarray(knots, dtype=float)
         if int(degree) != degree or degree < 1:
@@ -49,6 +51,7 @@ class NurbsCurve:
         if not self.rational:
             weights = np.ones(len(poles))   # equal weights cancel: the same curve, polynomial
         self.knots, self.poles, self.weights = knots, poles, weights
+        self.closed = bool(closed)
 
     @classmethod
     def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,
@@ -57,7 +60,7 @@ class NurbsCurve:
 
         A periodic curve (n poles, first and last multiplicity equal, n = sum of all
         multiplicities but the last) is unrolled into the equivalent open form by repeating
-        `degree` poles and extending the knot sequence by the period.
+        `degree` poles and extending the knot sequence by the period; it is `closed`.
         """
         knots = np.asarray(knots, dtype=float)
         mults = np.asarray(multiplicities, dtype=int)
@@ -77,7 +80,7 @@ class NurbsCurve:
         index = np.arange(-p, n + p + 1) + mults[0] - 1
         flat = one_period[index % n] + period * np.floor_divide(index, n)
         wrap = np.arange(n + p) % n
-        return cls(p, flat, poles[wrap], weights[wrap])
+        return cls(p, flat, poles[wrap], weights[wrap], closed=True)
 
     @property
     def domain(self):

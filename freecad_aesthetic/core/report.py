@@ -93,8 +93,10 @@ class CurvatureReport:
                 k = int(v) - 1
                 self.discontinuities.append(Discontinuity(
                     u, float(jumps[0][k]), float(jumps[1][k]), float(jumps[2][k]), s, point))
+        seam_kind = self._add_seam(field.seam(boundaries, trends))
         self._trends = np.array(trends)
-        self._trimmed = np.array([False] + [k != "discontinuity" for k in kinds] + [False])
+        at_seam = seam_kind in ("max", "min", "inflection")
+        self._trimmed = np.array([at_seam] + [k != "discontinuity" for k in kinds] + [at_seam])
         self.is_monotone = not self.extrema and not self.discontinuities
 
     @functools.cached_property
@@ -104,6 +106,21 @@ class CurvatureReport:
         return self._pieces(self._boundaries, self._trends, self._trimmed)
 
     # -- helpers -----------------------------------------------------------------------------
+    def _add_seam(self, seam):
+        """Puts a feature at the seam of a closed curve first in its list, at the domain's
+        start; returns its kind (None: nothing happens there)."""
+        kind, before, after, turn = seam
+        if kind is None:
+            return None
+        u, s, point = self._locate(np.array([0.0]))[0]
+        if kind in ("max", "min"):
+            self.extrema.insert(0, Extremum(u, kind, after, s, point, True))
+        elif kind == "inflection":
+            self.inflections.insert(0, u)
+        else:
+            self.discontinuities.insert(0, Discontinuity(u, before, after, turn, s, point))
+        return kind
+
     def _locate(self, v):
         """[(u, s, point)] for span-space positions v (an array)."""
         t = self.field.to_parameter(v)

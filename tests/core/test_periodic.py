@@ -6,6 +6,7 @@ import pytest
 from scipy.interpolate import BSpline
 
 from freecad_aesthetic.core import CurvatureReport, NurbsCurve
+from helpers import nurbs_fd_curvature, span_of
 
 
 def periodic_curve(seed, degree, seam_mult, rational):
@@ -92,3 +93,63 @@ def test_periodic_rational_circle():
     np.testing.assert_allclose(report.curvature(u), 1 / r, rtol=1e-12)
     assert report.extrema == [] and report.discontinuities == []
     assert report.length == pytest.approx(2 * math.pi * r, rel=1e-12)
+
+
+def egg(shift, seam_mult=1):
+    """Periodic cubic on the poles of an egg symmetric about y = 0, turned by `shift` poles;
+    shift -1 puts the seam on that axis, where |kappa| is extremal."""
+    n = 8
+    angle = 2 * np.pi * (np.arange(n) + shift) / n
+    poles = np.column_stack([3 * np.cos(angle) + 0.4 * np.cos(2 * angle), np.sin(angle)])
+    mults = [seam_mult, *[1] * (n - seam_mult), seam_mult]
+    return NurbsCurve.from_knots_and_multiplicities(3, np.arange(n - seam_mult + 2.0), mults,
+                                                    poles, periodic=True)
+
+
+def fd_seam_curvatures(curve, offset):
+    """Finite-difference curvature `offset` after the start and before the end, and at both
+    ends from the polynomials of the first and of the last span."""
+    lo, hi = curve.domain
+    first = span_of(curve.knots, lo)
+    last = int(np.searchsorted(curve.knots, hi, side="left")) - 1
+    return (nurbs_fd_curvature(curve, lo + offset), nurbs_fd_curvature(curve, hi - offset),
+            nurbs_fd_curvature(curve, lo, span=first), nurbs_fd_curvature(curve, hi, span=last))
+
+
+def test_extremum_exactly_at_the_seam_is_reported_once_at_the_start():
+    curve = egg(shift=-1)
+    lo, hi = curve.domain
+    after, before, at_start, at_end = fd_seam_curvatures(curve, 0.05)
+    assert curve.point(lo)[1] == pytest.approx(0, abs=1e-12)
+    assert at_start == pytest.approx(at_end, rel=1e-8)
+    rise = np.sign([abs(at_start) - abs(after), abs(at_start) - abs(before)])
+    assert rise[0] == rise[1] != 0          # an extremum of |kappa| at the seam
+    kind = "max" if rise[0] > 0 else "min"
+    report = CurvatureReport(curve)
+    seam = [e for e in report.extrema if e.u in (lo, hi)]
+    assert [(e.u, e.kind) for e in seam] == [(lo, kind)]
+    assert report.extrema[0] is seam[0]
+    assert seam[0].curvature == pytest.approx(at_start, rel=1e-6)
+
+
+def test_no_feature_at_a_seam_where_curvature_runs_on():
+    curve = egg(shift=0)
+    lo, hi = curve.domain
+    after, before, at_start, _ = fd_seam_curvatures(curve, 0.05)
+    assert (abs(before) - abs(at_start)) * (abs(at_start) - abs(after)) > 0   # monotone
+    report = CurvatureReport(curve)
+    assert all(lo < e.u < hi for e in report.extrema)
+    assert report.discontinuities == [] and report.inflections == []
+
+
+def test_curvature_jump_at_the_seam_is_reported_once_at_the_start():
+    curve = egg(shift=-1, seam_mult=2)     # C1 at the seam: curvature jumps
+    lo, hi = curve.domain
+    _, _, at_start, at_end = fd_seam_curvatures(curve, 0.05)
+    assert abs(at_start - at_end) > 0.01 * abs(at_start)
+    report = CurvatureReport(curve)
+    seam = [d for d in report.discontinuities if d.u in (lo, hi)]
+    assert len(seam) == 1 and seam[0].u == lo
+    assert seam[0].curvature_before == pytest.approx(at_end, rel=1e-6)
+    assert seam[0].curvature_after == pytest.approx(at_start, rel=1e-6)
+    assert not report.is_monotone

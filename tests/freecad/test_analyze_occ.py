@@ -224,11 +224,12 @@ def test_extreme_weights_keep_their_extrema():
 
 
 def test_ellipse_extrema_are_its_vertices_in_the_edges_parameters():
-    full = fa.analyze(CASES["full ellipse"])
+    full = fa.analyze(CASES["full ellipse"])   # its seam is a vertex too: reported at 0
     assert [(e.u, e.kind) for e in full.extrema] == [
-        (pytest.approx(math.pi / 2, abs=1e-9), "min"), (pytest.approx(math.pi, abs=1e-9), "max"),
+        (0.0, "max"), (pytest.approx(math.pi / 2, abs=1e-9), "min"),
+        (pytest.approx(math.pi, abs=1e-9), "max"),
         (pytest.approx(3 * math.pi / 2, abs=1e-9), "min")]
-    assert [e.curvature for e in full.extrema] == pytest.approx([2 / 25, 5 / 4, 2 / 25])
+    assert [e.curvature for e in full.extrema] == pytest.approx([5 / 4, 2 / 25, 5 / 4, 2 / 25])
     seam = fa.analyze(CASES["ellipse over the seam"])   # OCC keeps (2 pi - 1, 2 pi + 5)
     assert [(e.u, e.kind) for e in seam.extrema] == [
         (pytest.approx(k * math.pi / 2, abs=1e-9), kind)
