@@ -280,7 +280,7 @@ def _points_and_normals(field, u, kappa):
             towards = r2 - np.sum(r2 * tangent, axis=1, keepdims=True) * tangent
             away = -towards / _norms(towards)
     good = np.isfinite(away).all(axis=1) & (kappa != 0)
-    return r, np.where(good[:, None], away, 0.0)
+    return r + _as_3d(curve.origin[None])[0], np.where(good[:, None], away, 0.0)
 
 
 def _norms(vectors):

@@ -17,9 +17,11 @@ class NurbsCurve:
     [knots[degree], knots[-degree - 1]].  Clamped, unclamped and repeated knots all work.
     closed: the curve is one whole period of a periodic curve, so the ends of its domain are
     one point, the seam, which the analysis checks like an interior knot.
+    origin: added to every point; the poles are relative to it (a small curve far from the
+    origin keeps its digits in its poles, and curvature does not depend on where it is).
     """
 
-    def __init__(self, degree, knots, poles, weights=None, closed=False):
+    def __init__(self, degree, knots, poles, weights=None, closed=False, origin=None):
         poles = np.asarray(poles, dtype=float)
         knots = np.asarray(knots, dtype=float)
         if int(degree) != degree or degree < 1:
@@ -52,6 +54,9 @@ class NurbsCurve:
             weights = np.ones(len(poles))   # equal weights cancel: the same curve, polynomial
         self.knots, self.poles, self.weights = knots, poles, weights
         self.closed = bool(closed)
+        self.origin = np.zeros(poles.shape[1]) if origin is None else np.asarray(origin, float)
+        if self.origin.shape != (poles.shape[1],) or not np.all(np.isfinite(self.origin)):
+            raise ValueError(f"origin must be a finite {poles.shape[1]}-vector, got {origin!r}")
 
     @classmethod
     def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,
@@ -103,7 +108,7 @@ class NurbsCurve:
         # when the last knot of the domain is repeated: evaluate a hair to its left instead.
         inside = np.where(u == hi, np.nextafter(hi, lo), u)
         h = BSpline(self.knots, self.homogeneous(), self.degree, extrapolate=False)(inside)
-        return h[..., :-1] / h[..., -1:]
+        return self.origin + h[..., :-1] / h[..., -1:]
 
 
 def plane_normal(points, rtol=1e-9):

@@ -1,11 +1,11 @@
 """FreeCAD Part geometry -> core NURBS arrays, with the edge's own parameters kept.
 
-B-spline and Bezier curves go over exactly, in their own parameters.  Anything else (circles,
-ellipses, offset curves, ...) is converted by OCC's edge-to-NURBS conversion (exact, rational,
-for conics); when that conversion changes
-the parameterisation (a circle's angle is not a rational B-spline parameter), reported
-parameters are mapped back to the edge's by projecting points, so the report still speaks the
-edge's parameters.
+B-spline and Bezier curves go over exactly, in their own parameters.  Conics (circles,
+ellipses, hyperbolas, parabolas, and their ArcOf... forms) are built exactly by `core.conics`
+with closed-form maps between the edge's parameter and the NURBS one.  Anything else (offset
+curves, ...) is converted by OCC's edge-to-NURBS conversion; when that conversion changes the
+parameterisation, reported parameters are mapped back to the edge's by projecting points, so
+the report still speaks the edge's parameters.
 
 An edge's Curve already carries the edge's (and so a document object's) Placement.
 """
@@ -13,13 +13,15 @@ import FreeCAD
 import numpy as np
 import Part
 
-from ..core import CurvatureReport, NurbsCurve
+from ..core import CurvatureReport, NurbsCurve, conics
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
 # conversion that differs only inside its spans agrees at evenly spaced points (a full circle's
 # three 120-degree spans meet the angle at every sixth of the range).
 PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
 INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
+CONICS = (Part.Circle, Part.Ellipse, Part.Hyperbola, Part.Parabola)
+CONIC_NAMES = [c.__name__ for c in CONICS]
 
 
 def curve_and_range(shape):
@@ -51,6 +53,10 @@ def to_nurbs(curve, first, last):
                          "trim it to an edge first")
     if isinstance(curve, (Part.BSplineCurve, Part.BezierCurve)):
         return _arrays(curve, first, last), None, None
+    if isinstance(curve, Part.ArcOfConic):        # the conic an ArcOf... trims
+        curve = next(getattr(curve, name) for name in CONIC_NAMES if hasattr(curve, name))
+    if isinstance(curve, CONICS):
+        return _conic(curve, first, last)
     # The edge conversion is exact for conics (rational); Curve.toBSpline approximates.
     converted = Part.Edge(curve, first, last).toNurbs().Edges[0]
     target_range = converted.ParameterRange
@@ -65,6 +71,18 @@ def to_nurbs(curve, first, last):
             return nurbs, None, None
     return (nurbs, _mapper(curve, target, (first, last), target_range),
             _mapper(target, curve, target_range, (first, last)))
+
+
+def _conic(curve, first, last):
+    """(NurbsCurve, to_curve, from_curve) of a conic: exact, with closed-form parameter maps."""
+    frame = [np.array(tuple(v), dtype=float) for v in (curve.Center, curve.XAxis, curve.YAxis)]
+    if isinstance(curve, Part.Parabola):
+        return conics.parabola_arc(*frame, curve.Focal, first, last), None, None
+    if isinstance(curve, Part.Hyperbola):
+        return conics.hyperbola_arc(*frame, curve.MajorRadius, curve.MinorRadius, first, last)
+    if isinstance(curve, Part.Circle):
+        return conics.ellipse_arc(*frame, curve.Radius, curve.Radius, first, last)
+    return conics.ellipse_arc(*frame, curve.MajorRadius, curve.MinorRadius, first, last)
 
 
 def _arrays(curve, first, last):

@@ -125,7 +125,7 @@ class CurvatureComb(FeatureProxy):
         entries = []
         for curve in curves:
             key = (curve.degree, curve.knots.tobytes(), curve.poles.tobytes(),
-                   curve.weights.tobytes())
+                   curve.weights.tobytes(), curve.origin.tobytes(), curve.closed)
             entry = self._fields.get(key) or previous.get(key) or [CurvatureField(curve), None]
             self._fields[key] = entry
             entries.append(entry)
