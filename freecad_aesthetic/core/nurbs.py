@@ -126,7 +126,11 @@ def plane_normal(points, rtol=1e-9):
         raise ValueError("degenerate curve: all its poles coincide")
     if len(sigma) > 2 and sigma[2] > rtol * sigma[0]:
         return None
-    normal = vt[2]
+    return oriented(vt[2])
+
+
+def oriented(normal):
+    """A unit normal turned by plane_normal's fixed rule: positive z, else y, else x."""
     for axis in (2, 1, 0):
         if abs(normal[axis]) > 1e-12:
             return normal * math.copysign(1.0, normal[axis])

@@ -66,11 +66,13 @@ class CurvatureReport:
 
     Parameters u are the caller's: by default the NURBS parameters; `to_curve` / `from_curve`
     map the caller's parameters to the NURBS curve's and back when they differ (a circle
-    converted to NURBS, for instance).
+    converted to NURBS, for instance).  field: a ready field of the same interface in place
+    of CurvatureField(curve, normal) (an `offset.OffsetField`; curve is then unused).
     """
 
-    def __init__(self, curve, normal=None, name="", to_curve=None, from_curve=None):
-        self.field = field = CurvatureField(curve, normal)
+    def __init__(self, curve, normal=None, name="", to_curve=None, from_curve=None,
+                 field=None):
+        self.field = field = field or CurvatureField(curve, normal)
         self.name = name
         self._to_curve = to_curve or (lambda u: u)
         self._from_curve = from_curve or (lambda u: u)

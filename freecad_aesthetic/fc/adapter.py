@@ -13,7 +13,9 @@ import FreeCAD
 import numpy as np
 import Part
 
-from ..core import CurvatureReport, NurbsCurve, conics
+from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
+from ..core.nurbs import oriented
+from ..core.offset import OffsetField
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
 # conversion that differs only inside its spans agrees at evenly spaced points (a full circle's
@@ -128,9 +130,29 @@ def _mapper(source, target, source_range, target_range):
 
 def analyze_shape(shape, name=None):
     curve, first, last = curve_and_range(shape)
+    name = name or type(curve).__name__
+    offset = _planar_offset(curve, first, last)
+    if offset:
+        return CurvatureReport(None, name=name, to_curve=offset[1], from_curve=offset[2],
+                               field=offset[0])
     nurbs, to_curve, from_curve = to_nurbs(curve, first, last)
-    return CurvatureReport(nurbs, name=name or type(curve).__name__, to_curve=to_curve,
-                           from_curve=from_curve)
+    return CurvatureReport(nurbs, name=name, to_curve=to_curve, from_curve=from_curve)
+
+
+def _planar_offset(curve, first, last):
+    """(OffsetField, to_curve, from_curve) of an offset of a planar curve in its own plane, or
+    None for anything else (a 3-D offset goes through OCC's conversion)."""
+    if not isinstance(curve, Part.OffsetCurve):
+        return None
+    basis, to_curve, from_curve = to_nurbs(curve.BasisCurve, first, last)
+    direction = np.array(tuple(curve.OffsetDirection), dtype=float)
+    normal = oriented(direction / np.linalg.norm(direction))
+    try:     # in the plane normal to the direction (a straight basis has no plane of its own)
+        field = CurvatureField(basis, normal)
+    except ValueError:
+        return None
+    side = np.sign(direction @ normal)
+    return OffsetField(field, curve.OffsetValue * side), to_curve, from_curve
 
 
 def edges_of(obj, subnames=None):
