@@ -162,3 +162,46 @@ def span_polynomials(curve):
         scale = lengths ** m / math.factorial(m)
         coefficients[k - m] = spline(breaks[:-1], nu=m) * scale[:, None]
     return breaks, coefficients
+
+
+def extended(curve, lo, hi):
+    """The curve with its end spans' polynomials continued to the domain [lo, hi] (lo at or
+    before its start, hi at or after its end); clamped ends only.  Moving the p + 1 end knots
+    from a to lo changes only the poles P_0 .. P_(p-1), each the blossom of the first span at
+    its knots (P_i = b(t_(i+1), ..., t_(i+p))), which keeps every later span."""
+    start, end = curve.domain
+    if lo > start or hi < end:
+        raise ValueError(f"extended() widens a domain: [{lo}, {hi}] does not hold "
+                         f"[{start}, {end}]")
+    p = curve.degree
+    if not (np.all(curve.knots[:p + 1] == start) and np.all(curve.knots[-p - 1:] == end)):
+        raise ValueError("extended() needs clamped end knots")
+    knots, h = curve.knots.copy(), curve.homogeneous()
+    if lo < start:
+        knots, h = _extend_start(knots, h, p, lo)
+    if hi > end:
+        reversed_knots, reversed_h = _extend_start(-knots[::-1], h[::-1], p, -hi)
+        knots, h = -reversed_knots[::-1], reversed_h[::-1]
+    weights = h[:, -1]
+    return NurbsCurve(p, knots, h[:, :-1] / weights[:, None], weights, curve.closed, curve.origin)
+
+
+def _extend_start(knots, h, p, lo):
+    new_knots = knots.copy()
+    new_knots[:p + 1] = lo
+    new_h = h.copy()
+    for i in range(p):
+        new_h[i] = _blossom(knots, h, p, new_knots[i + 1:i + p + 1])
+    return new_knots, new_h
+
+
+def _blossom(knots, control, p, args):
+    """Blossom of the first span [knots[p], knots[p + 1]] of a clamped B-spline at `args`
+    (p values): de Boor's algorithm with a different argument at each level."""
+    d = [control[j].astype(float) for j in range(p + 1)]
+    for r in range(1, p + 1):
+        x = args[r - 1]
+        for j in range(p, r - 1, -1):
+            a = (x - knots[j]) / (knots[j + p + 1 - r] - knots[j])
+            d[j] = (1 - a) * d[j - 1] + a * d[j]
+    return d[p]

@@ -14,7 +14,7 @@ import numpy as np
 import Part
 
 from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
-from ..core.nurbs import oriented
+from ..core.nurbs import extended, oriented
 from ..core.offset import OffsetField
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
@@ -22,6 +22,8 @@ from ..core.offset import OffsetField
 # three 120-degree spans meet the angle at every sixth of the range).
 PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
 INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
+SLIVER_RTOL = 1e-6        # an end span this short, of the range, is merged with the next
+SLIVER_GAP_RTOL = 1e-12   # ... where that moves the curve by at most this, of its size
 CONICS = (Part.Circle, Part.Ellipse, Part.Hyperbola, Part.Parabola)
 CONIC_NAMES = [c.__name__ for c in CONICS]
 
@@ -88,7 +90,48 @@ def _conic(curve, first, last):
 
 
 def _arrays(curve, first, last):
-    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters."""
+    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters.
+
+    Trimming a hair (SLIVER_RTOL of the range) away from a C2 knot would leave a sliver span,
+    whose polynomial has no digits left for curvature: the next span's polynomial is continued
+    over it instead (`extended`), where that moves the curve by at most SLIVER_GAP_RTOL."""
+    lo, hi = _without_slivers(curve, first, last)
+    nurbs = _segment(curve, lo, hi)
+    if (lo, hi) == (first, last):
+        return nurbs
+    merged = extended(nurbs, first, last)
+    scale = float(np.ptp(nurbs.poles, axis=0).max())
+    checks = np.array([first, (first + lo) / 2, (hi + last) / 2, last])
+    exact = np.array([tuple(curve.value(u)) for u in checks])
+    if np.abs(merged.point(checks) - exact).max() <= SLIVER_GAP_RTOL * scale:
+        return merged
+    return _segment(curve, first, last)
+
+
+def _without_slivers(curve, first, last):
+    """[first, last] with each end moved to a knot less than SLIVER_RTOL of the range inside,
+    where the curve is C2 (multiplicity <= degree - 2): curvature is continuous there, so the
+    sliver's curvature is the next span's up to O(sliver)."""
+    if not isinstance(curve, Part.BSplineCurve):
+        return first, last
+    knots, mults = np.array(curve.getKnots()), np.array(curve.getMultiplicities())
+    if curve.isPeriodic():      # the knots of every period the range reaches
+        period = curve.period()
+        turns = np.arange(np.floor((first - knots[0]) / period),
+                          np.ceil((last - knots[0]) / period) + 1)
+        knots = (knots[:-1, None] + period * turns).ravel()
+        mults = np.repeat(mults[:-1], len(turns))
+    inside = (knots > first) & (knots < last)
+    knots, smooth = knots[inside], mults[inside] <= curve.Degree - 2
+    sliver = SLIVER_RTOL * (last - first)
+    if knots.size and knots.min() - first < sliver and smooth[np.argmin(knots)]:
+        first = float(knots.min())
+    if knots.size and last - knots.max() < sliver and smooth[np.argmax(knots)]:
+        last = float(knots.max())
+    return first, last
+
+
+def _segment(curve, first, last):
     piece = curve
     if (first, last) != (curve.FirstParameter, curve.LastParameter):
         piece = curve.copy()
