@@ -9,6 +9,8 @@ the report still speaks the edge's parameters.
 
 An edge's Curve already carries the edge's (and so a document object's) Placement.
 """
+import math
+
 import FreeCAD
 import numpy as np
 import Part
@@ -143,9 +145,14 @@ def _segment(curve, first, last):
         # segment() rescales a Bezier piece to [0, 1]: the clamped knots put u back.
         knots = np.repeat([first, last], degree + 1)
         return NurbsCurve(degree, knots, poles, weights)
-    return NurbsCurve.from_knots_and_multiplicities(
+    nurbs = NurbsCurve.from_knots_and_multiplicities(
         degree, piece.getKnots(), piece.getMultiplicities(), poles, weights,
         periodic=piece.isPeriodic())
+    whole_turn = curve.isPeriodic() and math.isclose(last - first, curve.period(),
+                                                     rel_tol=1e-12)
+    if whole_turn and not nurbs.closed:    # a closed edge starting off the curve's seam
+        return NurbsCurve(degree, nurbs.knots, nurbs.poles, nurbs.weights, closed=True)
+    return nurbs
 
 
 def _mapper(source, target, source_range, target_range):

@@ -72,3 +72,18 @@ def test_a_real_corner_next_to_the_end_is_kept():
     assert report.domain == pytest.approx((first, 2.0), abs=1e-15)
     assert [d.u for d in report.discontinuities] == [1.0]
     assert report.discontinuities[0].tangent_turn > 0.1
+
+
+def test_closed_edge_starting_off_the_seam_checks_its_ends_like_a_knot():
+    """A whole period from the C1 knot u = 3 (a curvature jump): the edge's ends meet there,
+    and the jump is reported once, at the start; the curve's own seam is an ordinary knot."""
+    curve = Part.BSplineCurve()
+    poles = [V(3 * math.cos(t), 2 * math.sin(t), 0) * (1 + 0.2 * math.sin(3 * t + 1))
+             for t in np.linspace(0, 2 * math.pi, 10)[:-1]]
+    curve.buildFromPolesMultsKnots(poles, [1, 1, 1, 2, 1, 1, 1, 1, 1], list(range(9)), True, 3)
+    report = fa.analyze(Part.Edge(curve, 3.0, 11.0))
+    assert [d.u for d in report.discontinuities] == [3.0]
+    jump = report.discontinuities[0]
+    assert abs(jump.curvature_before) == pytest.approx(curve.curvature(3.0 - 1e-7), rel=1e-5)
+    assert abs(jump.curvature_after) == pytest.approx(curve.curvature(3.0 + 1e-7), rel=1e-5)
+    assert abs(jump.curvature_before - jump.curvature_after) > 1e-3 * abs(jump.curvature_after)
