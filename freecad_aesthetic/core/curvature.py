@@ -405,7 +405,61 @@ class CurvatureField:
 
     def knot_jumps(self):
         """For each interior knot: (kappa before, kappa after, tangent turn in radians)."""
-        left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
+        return self._jumps(np.arange(self.spans - 1), np.arange(1, self.spans))
+
+    def seam(self, boundaries, trends):
+        """What a closed curve does at its seam, checked like an interior knot: (kind, kappa
+        before, kappa after, tangent turn), kind 'max', 'min', 'inflection', 'discontinuity'
+        or None; None throughout for an open curve.  boundaries, trends: from `features`."""
+        if not self.curve.closed:
+            return None, None, None, None
+        before, after, turn = (float(x[0]) for x in self._jumps([self.spans - 1], [0]))
+        if self._broken_between([self.spans - 1], [0])[0]:
+            return "discontinuity", before, after, turn
+        i, tau = self._locate_spans([(boundaries[-2] + boundaries[-1]) / 2,
+                                     (boundaries[0] + boundaries[1]) / 2])
+        side = np.where(self.straight[i], 0, np.sign(self._local_at(i, tau, order=2)[0]))
+        kind = None
+        if self.planar and side[0] * side[1] < 0:
+            kind = "inflection"
+        elif (trends[-1], trends[0]) == (1, -1):
+            kind = "max"
+        elif (trends[-1], trends[0]) == (-1, 1):
+            kind = "min"
+        return kind, before, after, turn
+
+    def broken_knots(self):
+        """Whether kappa or the tangent jumps at each interior knot (computed once).
+
+        A knot of multiplicity degree - 2 or less leaves r twice differentiable, so nothing
+        can jump there unless r' vanishes; the others are asked `_broken_between`."""
+        if self._broken is None:
+            inner = self.breaks[1:-1]
+            knots = self.curve.knots
+            multiplicity = (np.searchsorted(knots, inner, "right")
+                            - np.searchsorted(knots, inner, "left"))
+            left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
+            ask = (multiplicity > self.curve.degree - 2) | self._stalled(right, 0.0)
+            self._broken = np.zeros(len(inner), dtype=bool)
+            if ask.any():
+                self._broken[ask] = self._broken_between(left[ask], right[ask])
+        return self._broken
+
+    def _broken_between(self, left, right):
+        """Whether kappa or the tangent jumps from the end of spans left to the start of
+        spans right: a turn over TANGENT_JUMP_TOL, or a kappa jump over JUMP_RTOL of the local
+        |kappa| plus the rounding of both one-sided values (`_curvature_rounding`), which on
+        a nearly straight short span is far above eps |kappa|."""
+        left, right = np.asarray(left), np.asarray(right)
+        before, after, turn = self._jumps(left, right)
+        noise = JUMP_ROUNDING_MARGIN * (self._curvature_rounding(left, 1.0)
+                                        + self._curvature_rounding(right, 0.0))
+        local = np.maximum(np.abs(before), np.abs(after))
+        return (turn > TANGENT_JUMP_TOL) | (np.abs(before - after) > JUMP_RTOL * local + noise)
+
+    def _jumps(self, left, right):
+        """(kappa at the end of spans left, at the start of spans right, tangent turn)."""
+        left, right = np.asarray(left), np.asarray(right)
         before = self._local_at(left, np.ones(len(left)), order=2)[0]
         after = self._local_at(right, np.zeros(len(right)), order=2)[0]
         ta, tb = self._end_tangent(left, 1.0), self._end_tangent(right, 0.0)
@@ -413,32 +467,6 @@ class CurvatureField:
                 else np.linalg.norm(np.cross(ta, tb), axis=-1))
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
-
-    def broken_knots(self):
-        """Whether kappa or the tangent jumps at each interior knot (computed once).
-
-        A knot of multiplicity degree - 2 or less leaves r twice differentiable, so nothing
-        can jump there unless r' vanishes; elsewhere a jump must exceed JUMP_RTOL of the local
-        |kappa| and the rounding of both one-sided values (`_curvature_rounding`), which on a
-        nearly straight short span is far above eps |kappa|."""
-        if self._broken is None:
-            inner = self.breaks[1:-1]
-            knots = self.curve.knots
-            multiplicity = (np.searchsorted(knots, inner, "right")
-                            - np.searchsorted(knots, inner, "left"))
-            left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
-            smooth = (multiplicity <= self.curve.degree - 2) & ~self._stalled(right, 0.0)
-            broken = np.zeros(len(inner), dtype=bool)
-            ask = ~smooth
-            if ask.any():
-                before, after, turn = (a[ask] for a in self.knot_jumps())
-                noise = JUMP_ROUNDING_MARGIN * (self._curvature_rounding(left[ask], 1.0)
-                                                + self._curvature_rounding(right[ask], 0.0))
-                local = np.maximum(np.abs(before), np.abs(after))
-                broken[ask] = (turn > TANGENT_JUMP_TOL) | (np.abs(before - after)
-                                                           > JUMP_RTOL * local + noise)
-            self._broken = broken
-        return self._broken
 
     def _curvature_rounding(self, spans, tau):
         """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local

@@ -15,9 +15,13 @@ class NurbsCurve:
 
     knots is the flat knot vector, len(poles) + degree + 1 long; the curve is defined on
     [knots[degree], knots[-degree - 1]].  Clamped, unclamped and repeated knots all work.
+    closed: the curve is one whole period of a periodic curve, so the ends of its domain are
+    one point, the seam, which the analysis checks like an interior knot.
+    origin: added to every point; the poles are relative to it (a small curve far from the
+    origin keeps its digits in its poles, and curvature does not depend on where it is).
     """
 
-    def __init__(self, degree, knots, poles, weights=None):
+    def __init__(self, degree, knots, poles, weights=None, closed=False, origin=None):
         poles = np.asarray(poles, dtype=float)
         knots = np.asarray(knots, dtype=float)
         if int(degree) != degree or degree < 1:
@@ -49,6 +53,10 @@ class NurbsCurve:
         if not self.rational:
             weights = np.ones(len(poles))   # equal weights cancel: the same curve, polynomial
         self.knots, self.poles, self.weights = knots, poles, weights
+        self.closed = bool(closed)
+        self.origin = np.zeros(poles.shape[1]) if origin is None else np.asarray(origin, float)
+        if self.origin.shape != (poles.shape[1],) or not np.all(np.isfinite(self.origin)):
+            raise ValueError(f"origin must be a finite {poles.shape[1]}-vector, got {origin!r}")
 
     @classmethod
     def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,
@@ -57,7 +65,7 @@ class NurbsCurve:
 
         A periodic curve (n poles, first and last multiplicity equal, n = sum of all
         multiplicities but the last) is unrolled into the equivalent open form by repeating
-        `degree` poles and extending the knot sequence by the period.
+        `degree` poles and extending the knot sequence by the period; it is `closed`.
         """
         knots = np.asarray(knots, dtype=float)
         mults = np.asarray(multiplicities, dtype=int)
@@ -77,7 +85,7 @@ class NurbsCurve:
         index = np.arange(-p, n + p + 1) + mults[0] - 1
         flat = one_period[index % n] + period * np.floor_divide(index, n)
         wrap = np.arange(n + p) % n
-        return cls(p, flat, poles[wrap], weights[wrap])
+        return cls(p, flat, poles[wrap], weights[wrap], closed=True)
 
     @property
     def domain(self):
@@ -100,7 +108,7 @@ class NurbsCurve:
         # when the last knot of the domain is repeated: evaluate a hair to its left instead.
         inside = np.where(u == hi, np.nextafter(hi, lo), u)
         h = BSpline(self.knots, self.homogeneous(), self.degree, extrapolate=False)(inside)
-        return h[..., :-1] / h[..., -1:]
+        return self.origin + h[..., :-1] / h[..., -1:]
 
 
 def plane_normal(points, rtol=1e-9):
@@ -118,7 +126,11 @@ def plane_normal(points, rtol=1e-9):
         raise ValueError("degenerate curve: all its poles coincide")
     if len(sigma) > 2 and sigma[2] > rtol * sigma[0]:
         return None
-    normal = vt[2]
+    return oriented(vt[2])
+
+
+def oriented(normal):
+    """A unit normal turned by plane_normal's fixed rule: positive z, else y, else x."""
     for axis in (2, 1, 0):
         if abs(normal[axis]) > 1e-12:
             return normal * math.copysign(1.0, normal[axis])
@@ -168,3 +180,46 @@ def span_polynomials(curve):
     dim = homogeneous.shape[1] - 1
     rounding = np.abs(coefficients[..., np.r_[[-2] * dim, -1]])
     return breaks, coefficients[..., :-2], rounding
+
+
+def extended(curve, lo, hi):
+    """The curve with its end spans' polynomials continued to the domain [lo, hi] (lo at or
+    before its start, hi at or after its end); clamped ends only.  Moving the p + 1 end knots
+    from a to lo changes only the poles P_0 .. P_(p-1), each the blossom of the first span at
+    its knots (P_i = b(t_(i+1), ..., t_(i+p))), which keeps every later span."""
+    start, end = curve.domain
+    if lo > start or hi < end:
+        raise ValueError(f"extended() widens a domain: [{lo}, {hi}] does not hold "
+                         f"[{start}, {end}]")
+    p = curve.degree
+    if not (np.all(curve.knots[:p + 1] == start) and np.all(curve.knots[-p - 1:] == end)):
+        raise ValueError("extended() needs clamped end knots")
+    knots, h = curve.knots.copy(), curve.homogeneous()
+    if lo < start:
+        knots, h = _extend_start(knots, h, p, lo)
+    if hi > end:
+        reversed_knots, reversed_h = _extend_start(-knots[::-1], h[::-1], p, -hi)
+        knots, h = -reversed_knots[::-1], reversed_h[::-1]
+    weights = h[:, -1]
+    return NurbsCurve(p, knots, h[:, :-1] / weights[:, None], weights, curve.closed, curve.origin)
+
+
+def _extend_start(knots, h, p, lo):
+    new_knots = knots.copy()
+    new_knots[:p + 1] = lo
+    new_h = h.copy()
+    for i in range(p):
+        new_h[i] = _blossom(knots, h, p, new_knots[i + 1:i + p + 1])
+    return new_knots, new_h
+
+
+def _blossom(knots, control, p, args):
+    """Blossom of the first span [knots[p], knots[p + 1]] of a clamped B-spline at `args`
+    (p values): de Boor's algorithm with a different argument at each level."""
+    d = [control[j].astype(float) for j in range(p + 1)]
+    for r in range(1, p + 1):
+        x = args[r - 1]
+        for j in range(p, r - 1, -1):
+            a = (x - knots[j]) / (knots[j + p + 1 - r] - knots[j])
+            d[j] = (1 - a) * d[j - 1] + a * d[j]
+    return d[p]

@@ -1,25 +1,33 @@
 """FreeCAD Part geometry -> core NURBS arrays, with the edge's own parameters kept.
 
-B-spline and Bezier curves go over exactly, in their own parameters.  Anything else (circles,
-ellipses, offset curves, ...) is converted by OCC's edge-to-NURBS conversion (exact, rational,
-for conics); when that conversion changes
-the parameterisation (a circle's angle is not a rational B-spline parameter), reported
-parameters are mapped back to the edge's by projecting points, so the report still speaks the
-edge's parameters.
+B-spline and Bezier curves go over exactly, in their own parameters.  Conics (circles,
+ellipses, hyperbolas, parabolas, and their ArcOf... forms) are built exactly by `core.conics`
+with closed-form maps between the edge's parameter and the NURBS one.  Anything else (offset
+curves, ...) is converted by OCC's edge-to-NURBS conversion; when that conversion changes the
+parameterisation, reported parameters are mapped back to the edge's by projecting points, so
+the report still speaks the edge's parameters.
 
 An edge's Curve already carries the edge's (and so a document object's) Placement.
 """
+import math
+
 import FreeCAD
 import numpy as np
 import Part
 
-from ..core import CurvatureReport, NurbsCurve
+from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
+from ..core.nurbs import extended, oriented
+from ..core.offset import OffsetField
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
 # conversion that differs only inside its spans agrees at evenly spaced points (a full circle's
 # three 120-degree spans meet the angle at every sixth of the range).
 PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
 INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
+SLIVER_RTOL = 1e-6        # an end span this short, of the range, is merged with the next
+SLIVER_GAP_RTOL = 1e-12   # ... where that moves the curve by at most this, of its size
+CONICS = (Part.Circle, Part.Ellipse, Part.Hyperbola, Part.Parabola)
+CONIC_NAMES = [c.__name__ for c in CONICS]
 
 
 def curve_and_range(shape):
@@ -51,6 +59,10 @@ def to_nurbs(curve, first, last):
                          "trim it to an edge first")
     if isinstance(curve, (Part.BSplineCurve, Part.BezierCurve)):
         return _arrays(curve, first, last), None, None
+    if isinstance(curve, Part.ArcOfConic):        # the conic an ArcOf... trims
+        curve = next(getattr(curve, name) for name in CONIC_NAMES if hasattr(curve, name))
+    if isinstance(curve, CONICS):
+        return _conic(curve, first, last)
     # The edge conversion is exact for conics (rational); Curve.toBSpline approximates.
     converted = Part.Edge(curve, first, last).toNurbs().Edges[0]
     target_range = converted.ParameterRange
@@ -67,8 +79,61 @@ def to_nurbs(curve, first, last):
             _mapper(target, curve, target_range, (first, last)))
 
 
+def _conic(curve, first, last):
+    """(NurbsCurve, to_curve, from_curve) of a conic: exact, with closed-form parameter maps."""
+    frame = [np.array(tuple(v), dtype=float) for v in (curve.Center, curve.XAxis, curve.YAxis)]
+    if isinstance(curve, Part.Parabola):
+        return conics.parabola_arc(*frame, curve.Focal, first, last), None, None
+    if isinstance(curve, Part.Hyperbola):
+        return conics.hyperbola_arc(*frame, curve.MajorRadius, curve.MinorRadius, first, last)
+    if isinstance(curve, Part.Circle):
+        return conics.ellipse_arc(*frame, curve.Radius, curve.Radius, first, last)
+    return conics.ellipse_arc(*frame, curve.MajorRadius, curve.MinorRadius, first, last)
+
+
 def _arrays(curve, first, last):
-    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters."""
+    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters.
+
+    Trimming a hair (SLIVER_RTOL of the range) away from a C2 knot would leave a sliver span,
+    whose polynomial has no digits left for curvature: the next span's polynomial is continued
+    over it instead (`extended`), where that moves the curve by at most SLIVER_GAP_RTOL."""
+    lo, hi = _without_slivers(curve, first, last)
+    nurbs = _segment(curve, lo, hi)
+    if (lo, hi) == (first, last):
+        return nurbs
+    merged = extended(nurbs, first, last)
+    scale = float(np.ptp(nurbs.poles, axis=0).max())
+    checks = np.array([first, (first + lo) / 2, (hi + last) / 2, last])
+    exact = np.array([tuple(curve.value(u)) for u in checks])
+    if np.abs(merged.point(checks) - exact).max() <= SLIVER_GAP_RTOL * scale:
+        return merged
+    return _segment(curve, first, last)
+
+
+def _without_slivers(curve, first, last):
+    """[first, last] with each end moved to a knot less than SLIVER_RTOL of the range inside,
+    where the curve is C2 (multiplicity <= degree - 2): curvature is continuous there, so the
+    sliver's curvature is the next span's up to O(sliver)."""
+    if not isinstance(curve, Part.BSplineCurve):
+        return first, last
+    knots, mults = np.array(curve.getKnots()), np.array(curve.getMultiplicities())
+    if curve.isPeriodic():      # the knots of every period the range reaches
+        period = curve.period()
+        turns = np.arange(np.floor((first - knots[0]) / period),
+                          np.ceil((last - knots[0]) / period) + 1)
+        knots = (knots[:-1, None] + period * turns).ravel()
+        mults = np.repeat(mults[:-1], len(turns))
+    inside = (knots > first) & (knots < last)
+    knots, smooth = knots[inside], mults[inside] <= curve.Degree - 2
+    sliver = SLIVER_RTOL * (last - first)
+    if knots.size and knots.min() - first < sliver and smooth[np.argmin(knots)]:
+        first = float(knots.min())
+    if knots.size and last - knots.max() < sliver and smooth[np.argmax(knots)]:
+        last = float(knots.max())
+    return first, last
+
+
+def _segment(curve, first, last):
     piece = curve
     if (first, last) != (curve.FirstParameter, curve.LastParameter):
         piece = curve.copy()
@@ -80,9 +145,14 @@ def _arrays(curve, first, last):
         # segment() rescales a Bezier piece to [0, 1]: the clamped knots put u back.
         knots = np.repeat([first, last], degree + 1)
         return NurbsCurve(degree, knots, poles, weights)
-    return NurbsCurve.from_knots_and_multiplicities(
+    nurbs = NurbsCurve.from_knots_and_multiplicities(
         degree, piece.getKnots(), piece.getMultiplicities(), poles, weights,
         periodic=piece.isPeriodic())
+    whole_turn = curve.isPeriodic() and math.isclose(last - first, curve.period(),
+                                                     rel_tol=1e-12)
+    if whole_turn and not nurbs.closed:    # a closed edge starting off the curve's seam
+        return NurbsCurve(degree, nurbs.knots, nurbs.poles, nurbs.weights, closed=True)
+    return nurbs
 
 
 def _mapper(source, target, source_range, target_range):
@@ -110,9 +180,29 @@ def _mapper(source, target, source_range, target_range):
 
 def analyze_shape(shape, name=None):
     curve, first, last = curve_and_range(shape)
+    name = name or type(curve).__name__
+    offset = _planar_offset(curve, first, last)
+    if offset:
+        return CurvatureReport(None, name=name, to_curve=offset[1], from_curve=offset[2],
+                               field=offset[0])
     nurbs, to_curve, from_curve = to_nurbs(curve, first, last)
-    return CurvatureReport(nurbs, name=name or type(curve).__name__, to_curve=to_curve,
-                           from_curve=from_curve)
+    return CurvatureReport(nurbs, name=name, to_curve=to_curve, from_curve=from_curve)
+
+
+def _planar_offset(curve, first, last):
+    """(OffsetField, to_curve, from_curve) of an offset of a planar curve in its own plane, or
+    None for anything else (a 3-D offset goes through OCC's conversion)."""
+    if not isinstance(curve, Part.OffsetCurve):
+        return None
+    basis, to_curve, from_curve = to_nurbs(curve.BasisCurve, first, last)
+    direction = np.array(tuple(curve.OffsetDirection), dtype=float)
+    normal = oriented(direction / np.linalg.norm(direction))
+    try:     # in the plane normal to the direction (a straight basis has no plane of its own)
+        field = CurvatureField(basis, normal)
+    except ValueError:
+        return None
+    side = np.sign(direction @ normal)
+    return OffsetField(field, curve.OffsetValue * side), to_curve, from_curve
 
 
 def edges_of(obj, subnames=None):
