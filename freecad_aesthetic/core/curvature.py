@@ -19,13 +19,14 @@ from a curve whose curvature merely varies little.  Values at points (curvature,
 derivatives, speed) come from the derivatives of r itself, not from the expanded products,
 which cancel where the curve slows down or straightens.
 Points are addressed in "span space" v = i + tau; `to_span_space` maps edge parameters to it.
-Arc length is Gauss-Legendre on each span, or on halves of a span until the rule is resolved
-(a strongly rational span); `at_arc_length` inverts it in bulk for placing samples.
+Arc length is adaptive Gauss-Kronrod on the speed (`arclength`); `at_arc_length` inverts it in
+bulk for placing samples.
 """
 import math
 
 import numpy as np
 
+from . import arclength
 from . import bernstein as bz
 from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
 
@@ -43,37 +44,6 @@ JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local 
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
 STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
                               # direction of the first derivative that does not vanish
-GAUSS_POINTS = 16
-ARC_RTOL = 1e-13              # a sub-interval whose arc length by the half-size rule agrees
-                              # this well is resolved by GAUSS_POINTS-point Gauss-Legendre
-ARC_MAX_HALVINGS = 30         # a cusp (speed -> 0) stops the subdivision here
-TABLE_POINTS = 16             # segments per quadrature interval in at_arc_length's table
-
-def _gauss_rule(points):
-    x, w = np.polynomial.legendre.leggauss(points)
-    return (x + 1) / 2, w / 2
-
-
-_gauss_x, _gauss_w = _gauss_rule(GAUSS_POINTS)
-_check_x, _check_w = _gauss_rule(GAUSS_POINTS // 2)
-
-
-def _integrated_interpolation_weights(t):
-    """W with W @ (values at the Gauss nodes) = integral over [0, t] of their interpolating
-    polynomial, for each t in [0, 1].  Through Legendre series: Gauss quadrature gives the
-    interpolant's Legendre coefficients exactly, and each P_j integrates in closed form."""
-    legendre = np.polynomial.legendre
-    nodes, weights = 2 * _gauss_x - 1, 2 * _gauss_w
-    j = np.arange(GAUSS_POINTS)
-    series = (2 * j[:, None] + 1) / 2 * legendre.legvander(nodes, GAUSS_POINTS - 1).T * weights
-    integral = legendre.legint(series, lbnd=-1, axis=0)     # one column per node
-    return legendre.legval(2 * t - 1, integral).T / 2      # dx = 2 dt
-
-
-_table_t = np.arange(TABLE_POINTS) / TABLE_POINTS
-_table_weights = _integrated_interpolation_weights(_table_t)
-
-
 
 
 class CurvatureField:
@@ -162,79 +132,17 @@ class CurvatureField:
         return flat
 
     def _arc_table(self):
-        """(cuts, arc length at each cut): span space cut into sub-intervals on which the
-        GAUSS_POINTS rule integrates the speed to rounding, judged by the half-size rule
-        (its error is about the square root of the full rule's).  A polynomial span is one
-        sub-interval; a strongly rational one (speed with poles near the span) is halved
-        until the rules agree.  A disagreement that a halving does not cut to a third is
-        rounding noise (it only halves with the width), not truncation error, which falls
-        much faster: there the halving stops."""
-        lo, width = np.arange(self.spans, dtype=float), np.ones(self.spans)
-        previous = np.full(self.spans, np.inf)
-        done_lo, done_arc, done_speed = [], [], []
-        for halvings in range(ARC_MAX_HALVINGS + 1):
-            speed = self._node_speeds(lo, width, _gauss_x)
-            arc = speed @ _gauss_w * width
-            gap = np.abs(arc - self._node_speeds(lo, width, _check_x) @ _check_w * width)
-            resolved = ~(gap > ARC_RTOL * np.abs(arc) + 1e-16 * width) | (gap > previous / 3)
-            if halvings == ARC_MAX_HALVINGS:
-                resolved[:] = True
-            done_lo.append(lo[resolved])
-            done_arc.append(arc[resolved])
-            done_speed.append(speed[resolved])
-            split = ~resolved
-            half = width[split] / 2
-            lo = np.concatenate([lo[split], lo[split] + half])
-            width = np.concatenate([half, half])
-            previous = np.concatenate([gap[split]] * 2)
-            if not lo.size:
-                break
-        lo, arc = np.concatenate(done_lo), np.concatenate(done_arc)
-        order = np.argsort(lo)
-        self._node_speed = np.concatenate(done_speed)[order]
-        cuts = np.append(lo[order], float(self.spans))
-        return cuts, np.concatenate([[0.0], np.cumsum(arc[order])])
-
-    def _node_speeds(self, lo, width, nodes):
-        """Speeds at the nodes (in [0, 1]) of the intervals [lo, lo + width], each in a span."""
-        i = np.floor(lo).astype(int)
-        tau = (lo - i)[:, None] + width[:, None] * nodes
-        return self._speed_at(i[:, None], tau)
+        """(quadrature cuts, arc length at each cut): `arclength.arc_table` on the speed."""
+        cuts, cut_arc, self._node_speed = arclength.arc_table(self._speed_at, self.spans)
+        return cuts, cut_arc
 
     def at_arc_length(self, s):
-        """Span-space positions at arc lengths s (vectorised, for placing samples in bulk).
-
-        Cubic Hermite interpolation of v(s) with dv/ds = 1 / speed, on TABLE_POINTS
-        segments of every quadrature interval, whose arc lengths come from the speeds at the
-        interval's Gauss nodes (the integral of their interpolating polynomial is as exact as
-        the Gauss rule): positions good to about 1e-7 of a span."""
+        """Span-space positions at arc lengths s (vectorised, for placing samples in bulk),
+        good to about 1e-7 of a span: `arclength.at_arc_length`."""
         if self._inverse_arc is None:
-            self._inverse_arc = self._inverse_arc_table()
-        s_start, s_step, v_start, v_step, slope0, slope1 = self._inverse_arc
-        s = np.asarray(s, dtype=float)
-        k = np.clip(np.searchsorted(s_start, s, side="right") - 1, 0, len(s_start) - 1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = np.clip(np.where(s_step[k] > 0, (s - s_start[k]) / s_step[k], 0.0), 0.0, 1.0)
-            t2, t3 = t * t, t * t * t
-            cubic = ((t3 - 2 * t2 + t) * slope0[k] + (t3 - t2) * slope1[k]
-                     + (3 * t2 - 2 * t3) * v_step[k])
-        return v_start[k] + np.where(np.isfinite(cubic), cubic, t * v_step[k])
-
-    def _inverse_arc_table(self):
-        """Per table segment: s at its start, s step, v at its start, v step, and dv/dt at
-        both ends (t the segment's local parameter), all from the segment's own span."""
-        widths = np.diff(self.quadrature_cuts)
-        t = np.append(_table_t, 1.0)
-        arc = self._cut_arc[:-1, None] + widths[:, None] * (self._node_speed @ _table_weights.T)
-        arc = np.column_stack([arc, self._cut_arc[1:]])
-        i = np.floor(self.quadrature_cuts[:-1]).astype(int)
-        tau = (self.quadrature_cuts[:-1] - i)[:, None] + widths[:, None] * t
-        v = i[:, None] + tau
-        speed = self._speed_at(i[:, None], tau)
-        s_step, v_step = np.diff(arc, axis=1), np.diff(v, axis=1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            slope0, slope1 = s_step / speed[:, :-1], s_step / speed[:, 1:]
-        return tuple(a.ravel() for a in (arc[:, :-1], s_step, v[:, :-1], v_step, slope0, slope1))
+            self._inverse_arc = arclength.inverse_table(self._speed_at, self.quadrature_cuts,
+                                                        self._cut_arc, self._node_speed)
+        return arclength.at_arc_length(self._inverse_arc, s)
 
     # -- parameter spaces ------------------------------------------------------------------
     @property
@@ -333,14 +241,7 @@ class CurvatureField:
 
     def arc_length(self, v):
         """Arc length from the start of the curve to span-space position v (vectorised)."""
-        v = np.asarray(v, dtype=float)
-        j = np.clip(np.searchsorted(self.quadrature_cuts, v, side="right") - 1, 0,
-                    len(self.quadrature_cuts) - 2)
-        start = self.quadrature_cuts[j]
-        width = v - start
-        i = np.floor(start).astype(int)
-        tau = (start - i)[..., None] + width[..., None] * _gauss_x
-        return self._cut_arc[j] + width * (self._speed_at(i[..., None], tau) @ _gauss_w)
+        return arclength.arc_length(self._speed_at, self.quadrature_cuts, self._cut_arc, v)
 
     # -- exact features ----------------------------------------------------------------------
     def _roots(self, poly, bound, keep, step):

@@ -13,9 +13,10 @@ All functions take a `CurvatureField` and span-space positions v.  The plural fo
 """
 import numpy as np
 
-from .curvature import _gauss_rule, _gauss_w, _gauss_x
+from .arclength import gauss_rule
 
-DEVIATION_RULE = _gauss_rule(8)   # a relative residual norm needs no more per span
+ENERGY_RULE = gauss_rule(16)      # per quadrature interval, on which the speed is resolved
+DEVIATION_RULE = gauss_rule(8)    # a relative residual norm needs no more per span
 
 
 def _alpha(field, v, g, g1, h):
@@ -88,7 +89,7 @@ def el_terms(field, v, alpha):
     return _el(*field.local(v), alpha)
 
 
-def _gauss_nodes(field, v0, v1, rule=(_gauss_x, _gauss_w)):
+def _gauss_nodes(field, v0, v1, rule=ENERGY_RULE):
     """Gauss-Legendre nodes and weights (in span space) covering each [v0[k], v1[k]] on the
     field's quadrature intervals (spans, or parts of strongly rational spans), and the index
     k of each node's range."""
