@@ -5,7 +5,8 @@ With g = d log|kappa| / dtau and h = d log(ds/dtau) / dtau in any regular parame
     LCG point:      (log rho, log(rho |ds/drho|)) = (-log|kappa|, log((ds/dtau) / |g|))
     slope (000):    alpha = kappa kappa_ss / kappa_s^2 - 1 = (g' - g h) / g^2
     E-L (001 (26)): kappa_ss - (alpha + 1) kappa_s^2 / kappa = kappa g^2 (alpha_pointwise - alpha)
-                    / (ds/dtau)^2
+                    / (ds/dtau)^2, so its norm over that of kappa_s^2 / kappa = kappa g^2 /
+                    (ds/dtau)^2 is a weighted RMS of alpha_pointwise - alpha (`lac_deviation`)
     J_LAC (001 (18)): integral of sqrt((ds/dtau)^2 + alpha^2 rho^(2 alpha) g^2) dtau
 
 All functions take a `CurvatureField` and span-space positions v.  The plural forms
@@ -109,7 +110,11 @@ def _gauss_nodes(field, v0, v1, rule=ENERGY_RULE):
 
 
 def lac_energy(field, alpha, v0=None, v1=None):
-    """J_LAC of paper 001, eq. (18), over [v0, v1] (default: the whole curve)."""
+    """J_LAC of paper 001, eq. (18), over [v0, v1] (default: the whole curve), in the model's
+    units.  It is a length, not scale-free: scaled by L, a curve's J_LAC is
+    L * integral sqrt(1 + L^(2 alpha - 2) sigma_s^2) ds (sigma = rho^alpha, s and rho before
+    scaling), so only at alpha = 1 (or 0: the arc length) is it just L times the old value.
+    Compare energies of curves in the same units and at the same alpha."""
     nodes, weights, _ = _gauss_nodes(field, 0.0 if v0 is None else v0,
                                      field.spans if v1 is None else v1)
     kappa, g, _, _, speed = field.local(nodes)
@@ -120,10 +125,13 @@ def lac_energy(field, alpha, v0=None, v1=None):
 
 
 def lac_deviation(field, alpha, v0=None, v1=None):
-    """How far from a log-aesthetic curve of slope alpha: relative L2 norm of eq. (26)'s
-    residual over arc length, ||kappa_ss - (alpha+1) kappa_s^2/kappa|| / (||kappa_ss|| +
-    ||(alpha+1) kappa_s^2/kappa||), in [0, 1]; 0 on an LAC.  Points where the terms are
-    undefined (zero curvature) are left out; nan when nothing is left."""
+    """How far from a log-aesthetic curve of slope alpha, as an RMS error in alpha: eq. (26)'s
+    residual kappa_ss - (alpha+1) kappa_s^2/kappa = (kappa_s^2/kappa) (alpha_pointwise -
+    alpha), in the L2 norm over arc length, divided by the norm of kappa_s^2/kappa.  That is
+    the RMS of alpha_pointwise - alpha weighted by (kappa_s^2/kappa)^2 ds: 0 on an LAC of slope
+    alpha, |d| against alpha + d, unit-free, and not bounded.  Points where the terms are
+    undefined (zero curvature) are left out; nan when nothing is left or the curvature is
+    constant (a circle or a line: alpha is undefined)."""
     return float(lac_deviations(field, alpha, 0.0 if v0 is None else v0,
                                 field.spans if v1 is None else v1)[0])
 
@@ -133,15 +141,15 @@ def lac_deviations(field, alpha, v0, v1):
     alpha for all)."""
     ranges = np.size(v0)
     nodes, weights, k = _gauss_nodes(field, v0, v1, DEVIATION_RULE)
-    kappa, g, g1, h, speed = field.local(nodes)
-    a, b = _el(kappa, g, g1, h, speed, np.broadcast_to(alpha, (ranges,))[k])
-    ok = np.isfinite(a) & np.isfinite(b)
-    ds = np.where(ok, weights * speed, 0.0)
+    local = field.local(nodes)
+    a, b = _el(*local, np.broadcast_to(alpha, (ranges,))[k])
+    weight = _el(*local, 0.0)[1]                          # kappa_s^2 / kappa
+    ok = np.isfinite(a) & np.isfinite(b) & np.isfinite(weight)
+    ds = np.where(ok, weights * local[-1], 0.0)
 
     def norm(x):
         return np.sqrt(np.bincount(k, np.where(ok, x, 0.0) ** 2 * ds, minlength=ranges))
 
-    scale = norm(a) + norm(b)
+    scale = norm(weight)
     with np.errstate(divide="ignore", invalid="ignore"):
-        deviation = np.where(scale > 0, norm(a - b) / scale, 0.0)
-    return np.where(np.bincount(k, ok, minlength=ranges) > 0, deviation, np.nan)
+        return np.where(scale > 0, norm(a - b) / scale, np.nan)

@@ -53,7 +53,8 @@ class Piece:
     lcg_intercept: float
     lcg_r2: float
     lcg_max_residual: float
-    lac_deviation: float  # eq. (26) residual norm for alpha = lcg_slope, in [0, 1]
+    lac_deviation: float  # RMS of (pointwise alpha - lcg_slope), weighted by (kappa_s^2 /
+                          # kappa)^2 ds: eq. (26)'s residual norm over that of kappa_s^2/kappa
     lcg_s0: float         # the arc-length window of the LCG fit and the alpha range: the
     lcg_s1: float         # piece less EXTREMUM_MARGIN at ends that are extrema or inflections
 
@@ -177,11 +178,14 @@ class CurvatureReport:
         return a - b
 
     def lac_deviation(self, alpha):
-        """Relative residual norm of eq. (26) over the whole curve, in [0, 1]."""
+        """Eq. (26)'s residual norm over the whole curve, divided by that of kappa_s^2 / kappa:
+        the weighted RMS of (pointwise alpha - alpha), so 0 on an LAC of slope alpha and |d|
+        against alpha + d; unit-free, not bounded; nan on a circle or a line."""
         return lcg.lac_deviation(self.field, alpha)
 
     def lac_energy(self, alpha):
-        """J_LAC of paper 001, eq. (16)/(18), over the whole curve."""
+        """J_LAC of paper 001, eq. (16)/(18), over the whole curve, in model units (a length;
+        how it scales with the model: `lcg.lac_energy`)."""
         return lcg.lac_energy(self.field, alpha)
 
     def sample(self, per_span=32):
@@ -234,7 +238,7 @@ class CurvatureReport:
         if self.is_straight:
             return "\n".join(lines)
         lines.append("  pieces (|kappa| trend, pointwise alpha range, fitted LCG slope, R^2, "
-                     "LAC deviation):")
+                     "LAC deviation = RMS alpha error of the fit):")
         for p in self.pieces:
             if p.trend == "constant":
                 lines.append(f"    u [{p.u0:.6g}, {p.u1:.6g}]  constant curvature "
