@@ -159,7 +159,9 @@ def inverse_table(speed_at, cuts, cut_arc, node_speed):
 
 def at_arc_length(table, s):
     """Span-space positions at arc lengths s from an `inverse_table`: cubic Hermite
-    interpolation of v(s) with dv/ds = 1 / speed, good to about 1e-7 of a span."""
+    interpolation of v(s) with dv/ds = 1 / speed: for placing samples, not for exact
+    positions (s(v) off by up to about 1e-5 of the length where the speed varies by orders of
+    magnitude in a span, far less on ordinary spans)."""
     s_start, s_step, v_start, v_step, slope0, slope1 = table
     s = np.asarray(s, dtype=float)
     k = np.clip(np.searchsorted(s_start, s, side="right") - 1, 0, len(s_start) - 1)

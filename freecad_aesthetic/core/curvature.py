@@ -138,7 +138,7 @@ class CurvatureField:
 
     def at_arc_length(self, s):
         """Span-space positions at arc lengths s (vectorised, for placing samples in bulk),
-        good to about 1e-7 of a span: `arclength.at_arc_length`."""
+        `arclength.at_arc_length`, whose docstring gives its accuracy."""
         if self._inverse_arc is None:
             self._inverse_arc = arclength.inverse_table(self._speed_at, self.quadrature_cuts,
                                                         self._cut_arc, self._node_speed)

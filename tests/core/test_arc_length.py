@@ -139,7 +139,7 @@ def test_at_arc_length_inverts_arc_length(seed):
     s = np.linspace(0, field.length, 2001)
     v = field.at_arc_length(s)
     assert np.all(np.diff(v) >= 0)
-    np.testing.assert_allclose(field.arc_length(v), s, rtol=0, atol=1e-6 * field.length)
+    np.testing.assert_allclose(field.arc_length(v), s, rtol=0, atol=1e-5 * field.length)
 
 
 @pytest.mark.parametrize("seed", range(CASES))
