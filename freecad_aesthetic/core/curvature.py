@@ -49,6 +49,7 @@ JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local 
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
 JUMP_ROUNDING_MARGIN = 1e3    # a jump at a knot must exceed this many times the rounding
                               # bound of both one-sided kappas (`_curvature_rounding`)
+RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, with the ends
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
 KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
                               # added: 10..100 times the error seen) exceeds this is no answer
@@ -400,7 +401,7 @@ class CurvatureField:
         is no answer, and neither is a span read from overflowing products.  A straight span
         (kappa = 0 exactly) and a cusp (r' lost in rounding: its kappa is a limit, not a
         value) are not asked."""
-        nodes = np.concatenate([[0.0], _check_x, [1.0]])
+        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
         tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
         index = np.repeat(np.arange(self.spans), len(nodes))
         with np.errstate(invalid="ignore", over="ignore"):

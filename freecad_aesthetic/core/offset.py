@@ -18,7 +18,7 @@ cusp: ValueError.
 """
 import numpy as np
 
-from .curvature import _gauss_w, _gauss_x
+from .arclength import kronrod_w, kronrod_x
 from .nurbs import plane_basis
 
 CUSP_RTOL = 1e-9          # f this small: the offset has (nearly) a cusp
@@ -54,8 +54,8 @@ class OffsetField:
 
     def _turning(self, start, width):
         """Integral of kappa ds over [start, start + width] (span space), by Gauss-Legendre."""
-        kappa, _, _, _, speed = self.basis.local(start + width * _gauss_x)
-        return width * float((kappa * speed) @ _gauss_w)
+        kappa, _, _, _, speed = self.basis.local(start + width * kronrod_x)
+        return width * float((kappa * speed) @ kronrod_w)
 
     def _f(self, kappa):
         return 1 + self.e * kappa
@@ -84,8 +84,8 @@ class OffsetField:
         cuts = self.quadrature_cuts
         j = np.clip(np.searchsorted(cuts, v, side="right") - 1, 0, len(cuts) - 2)
         width = v - cuts[j]
-        kappa, _, _, _, speed = self.basis.local(cuts[j][..., None] + width[..., None] * _gauss_x)
-        partial = width * ((kappa * speed) @ _gauss_w)
+        kappa, _, _, _, speed = self.basis.local(cuts[j][..., None] + width[..., None] * kronrod_x)
+        partial = width * ((kappa * speed) @ kronrod_w)
         return self.basis.arc_length(v) + self.e * (self._cut_turn[j] + partial)
 
     def at_arc_length(self, s):

@@ -1,7 +1,7 @@
 """Arc length (core/arclength.py) against mpmath's quadrature of the exact speed.
 
 The reference speed is |r'| of the stored homogeneous poles, by de Boor's algorithm in mpmath
-(20 digits); the integral is mpmath's tanh-sinh quadrature, span by span, on quarters of a
+(20 digits); the integral is mpmath's tanh-sinh quadrature, span by span, on sixteenths of a
 span (so that a narrow peak of a rational span's speed is seen).
 """
 import mpmath
@@ -59,7 +59,7 @@ def mp_length(degree, knots, poles, weights, upto=None):
     for span in range(degree, len(knots) - degree - 1):
         a, b = k[span], min(k[span + 1], end)
         if b > a:
-            total += mpmath.quad(lambda x: speed(x, span), mpmath.linspace(a, b, 5))
+            total += mpmath.quad(lambda x: speed(x, span), mpmath.linspace(a, b, 17))
     return total
 
 
@@ -128,9 +128,10 @@ def test_arc_length_is_increasing_and_continuous(seed):
     v = np.linspace(0, field.spans, 20001)
     assert np.all(np.diff(field.arc_length(v)) > 0)
     cuts = field.quadrature_cuts[1:-1]
-    before = field.arc_length(cuts - 1e-9 * np.maximum(cuts, 1))
+    step = 1e-9 * np.maximum(cuts, 1)
+    before = field.arc_length(cuts - step)
     np.testing.assert_allclose(before, field.arc_length(cuts), rtol=0,
-                               atol=2e-9 * field.speed(cuts).max() + 1e-14 * field.length)
+                               atol=2 * (step * field.speed(cuts)).max() + 1e-14 * field.length)
 
 
 @pytest.mark.parametrize("seed", range(CASES))
