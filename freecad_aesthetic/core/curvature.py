@@ -31,6 +31,8 @@ from . import bernstein as bz
 from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
 
 EPS = np.finfo(float).eps
+PARAMETER_SLACK = 1e-8        # of the range: a parameter this far past an end is that end
+                              # (files store edge ranges to 9 digits: wigley.fcstd)
 ROUNDING_RTOL = 1e-12         # a polynomial within this of its rounding bound, coefficient by
                               # coefficient, is zero: E for an arc
 STRAIGHT_RTOL = 64 * EPS      # N this close to its bound (magnitudes and
@@ -53,8 +55,7 @@ RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, 
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
 KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
                               # added: 10..100 times the error seen) exceeds this is no answer
-STALL_RTOL = 1e-8             # |r'| below this (relative) at a knot: the tangent is the limit
-                              # direction of the first derivative that does not vanish
+STALL_RTOL = 1e-8             # |r''| below this (relative) where r' vanishes: the tangent is r'''
 
 
 class CurvatureField:
@@ -100,7 +101,7 @@ class CurvatureField:
         # Centre and scale to unit size: keeps the rational terms free of cancellation.
         local = (local - local.mean(axis=0)) / self.size
         _, taylor, rounding = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
-                                                          curve.weights))
+                                                          curve.weights, domain=curve.domain))
         self._taylor, self._taylor_bound = _span_local(taylor, rounding)
         self._feature_polynomials()
         self._check_resolution()
@@ -185,7 +186,7 @@ class CurvatureField:
     def to_span_space(self, u):
         u = np.asarray(u, dtype=float)
         lo, hi = self.domain
-        slack = 1e-12 * (hi - lo)
+        slack = PARAMETER_SLACK * (hi - lo)
         if np.any((u < lo - slack) | (u > hi + slack)):
             raise ValueError(f"parameter outside the curve's range [{lo:g}, {hi:g}]")
         u = np.clip(u, lo, hi)
@@ -341,7 +342,7 @@ class CurvatureField:
             multiplicity = (np.searchsorted(knots, inner, "right")
                             - np.searchsorted(knots, inner, "left"))
             left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
-            ask = (multiplicity > self.curve.degree - 2) | self._stalled(right, 0.0)
+            ask = (multiplicity > self.curve.degree - 2) | self._speed_is_noise(right, 0.0)
             self._broken = np.zeros(len(inner), dtype=bool)
             if ask.any():
                 self._broken[ask] = self._broken_between(left[ask], right[ask])
@@ -370,28 +371,40 @@ class CurvatureField:
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
 
-    def _curvature_rounding(self, spans, tau):
-        """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local
-        positions tau (arrays, or one tau for all): the errors of r' and r'' from the
-        coefficients' bounds (`_span_local`) propagated through |r' x r''| / |r'|^3, to
-        first order in eps (a bound of each rounding, not of their pile-up over a long
-        computation)."""
+    def _derivative_bounds(self, spans, tau):
+        """(|r|, |r'|, |r''|) (r about the span's start point) and first-order rounding
+        bounds of r' and r'' in units of eps, from the coefficients' bounds (`_span_local`),
+        in spans at local positions tau (arrays, or one tau for all)."""
         spans = np.asarray(spans)
         tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
         side = (tau > 0.5).astype(int)
-        r = self._derivatives(spans, tau, 2)
+        size = [np.linalg.norm(d, axis=-1) for d in self._derivatives(spans, tau, 2)]
         bound = _horner(self._taylor_bound[:, side, spans], np.abs(tau - side)[:, None], 2)
         w = np.abs(_horner(self._taylor[:, side, spans], (tau - side)[:, None], 0)[0][:, -1])
-        size = [np.linalg.norm(d, axis=-1) for d in r]
         x_bound = [np.sum(b[:, :-1], axis=-1) for b in bound]
         w_bound = [b[:, -1] for b in bound]
         r1_bound = (x_bound[1] + w_bound[1] * size[0]) / w
         r2_bound = (x_bound[2] + 2 * w_bound[1] * size[1] + w_bound[2] * size[0]) / w
+        return size, r1_bound, r2_bound
+
+    def _speed_is_noise(self, spans, tau):
+        """Whether r' is lost in its rounding (a cusp, a span shrunk to a point): only there
+        is the tangent a limit rather than r' itself, however small r' is."""
+        size, r1_bound, _ = self._derivative_bounds(spans, tau)
+        return size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound
+
+    def _curvature_rounding(self, spans, tau):
+        """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local
+        positions tau: the errors of r' and r'' (`_derivative_bounds`) propagated through
+        |r' x r''| / |r'|^3, to first order in eps (a bound of each rounding, not of their
+        pile-up over a long computation); nan where r' is rounding noise, as kappa has no
+        value there."""
+        size, r1_bound, r2_bound = self._derivative_bounds(spans, tau)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            kappa = np.abs(self._local_at(spans, tau, order=2)[0]) * self.size
+            kappa = np.abs(self._local_at(np.asarray(spans), np.broadcast_to(
+                tau, np.shape(spans)), order=2)[0]) * self.size
             error = (r2_bound / size[1] ** 2 + 3 * kappa * r1_bound / size[1])
         error = np.where(np.isfinite(error), EPS * error / self.size, np.inf)
-        # Where r' is rounding noise (a cusp, a span shrunk to a point) kappa has no value.
         return np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
 
     def _check_resolution(self):
@@ -423,25 +436,18 @@ class CurvatureField:
                    if self.rational else "")
                 + "rebuild the curve with moderate weights and no near-cusp")
 
-    def _stalled(self, spans, tau):
-        """Whether r' vanishes (to STALL_RTOL of the first three derivatives) in spans at tau."""
-        r = self._derivatives(spans, np.broadcast_to(tau, np.shape(spans)), 3)[1:]
-        size = sum(np.linalg.norm(d, axis=-1) for d in r)
-        with np.errstate(invalid="ignore"):
-            return np.isfinite(size) & (np.linalg.norm(r[0], axis=-1) <= STALL_RTOL * size)
-
     def _end_tangent(self, spans, tau):
         """Tangent direction at a span end, as the one-sided limit: where r' vanishes there
-        (coincident poles) it is the first non-vanishing derivative, with the sign of
+        (lost in its rounding: coincident poles) it is the first derivative that does not
+        vanish (r'' to STALL_RTOL of the first three), with the sign of
         r'(tau) ~ r^(k) (tau - end)^(k - 1) on that side."""
         r = self._derivatives(spans, np.full(len(spans), tau), 3)[1:]
         size = sum(np.linalg.norm(d, axis=-1) for d in r)
-        direction = r[0]
-        for k in (2, 3):
-            stalled = np.linalg.norm(direction, axis=-1) <= STALL_RTOL * size
-            sign = (-1) ** (k - 1) if tau == 1.0 else 1
-            direction = np.where(stalled[:, None], sign * r[k - 1], direction)
-        return direction
+        sign = -1 if tau == 1.0 else 1
+        stalled = self._speed_is_noise(spans, tau)
+        direction = np.where(stalled[:, None], sign * r[1], r[0])
+        stalled &= np.linalg.norm(r[1], axis=-1) <= STALL_RTOL * size
+        return np.where(stalled[:, None], r[2], direction)
 
     def features(self):
         """Exact breakpoints of |kappa|'s behaviour, in span space.

@@ -19,9 +19,14 @@ class NurbsCurve:
     one point, the seam, which the analysis checks like an interior knot.
     origin: added to every point; the poles are relative to it (a small curve far from the
     origin keeps its digits in its poles, and curvature does not depend on where it is).
+    domain: (lo, hi) inside that range, for a trimmed curve: its spans run from lo to hi,
+    broken at the knots between, each evaluated from the whole curve's polynomial, so a trim
+    far shorter than the curve keeps its digits (its own poles, from knot insertion or OCC's
+    segment(), would hold its curvature in differences of nearly equal numbers).
     """
 
-    def __init__(self, degree, knots, poles, weights=None, closed=False, origin=None):
+    def __init__(self, degree, knots, poles, weights=None, closed=False, origin=None,
+                 domain=None):
         poles = np.asarray(poles, dtype=float)
         knots = np.asarray(knots, dtype=float)
         if int(degree) != degree or degree < 1:
@@ -54,25 +59,31 @@ class NurbsCurve:
             weights = np.ones(len(poles))   # equal weights cancel: the same curve, polynomial
         self.knots, self.poles, self.weights = knots, poles, weights
         self.closed = bool(closed)
+        full = (float(knots[self.degree]), float(knots[-self.degree - 1]))
+        self._domain = full if domain is None else (float(domain[0]), float(domain[1]))
+        if not full[0] <= self._domain[0] < self._domain[1] <= full[1]:
+            raise ValueError(f"domain {domain!r} is not a range inside the knots' "
+                             f"[{full[0]!r}, {full[1]!r}]")
         self.origin = np.zeros(poles.shape[1]) if origin is None else np.asarray(origin, float)
         if self.origin.shape != (poles.shape[1],) or not np.all(np.isfinite(self.origin)):
             raise ValueError(f"origin must be a finite {poles.shape[1]}-vector, got {origin!r}")
 
     @classmethod
     def from_knots_and_multiplicities(cls, degree, knots, multiplicities, poles, weights=None,
-                                      periodic=False):
+                                      periodic=False, periods=1, domain=None):
         """Build from distinct knots and their multiplicities (OCC / FreeCAD's layout).
 
         A periodic curve (n poles, first and last multiplicity equal, n = sum of all
         multiplicities but the last) is unrolled into the equivalent open form by repeating
-        `degree` poles and extending the knot sequence by the period; it is `closed`.
+        `degree` poles and extending the knot sequence by `periods` periods; it is `closed`
+        when it is one whole period.  domain: as the constructor's.
         """
         knots = np.asarray(knots, dtype=float)
         mults = np.asarray(multiplicities, dtype=int)
         if knots.shape != mults.shape:
             raise ValueError("knots and multiplicities must have the same length")
         if not periodic:
-            return cls(degree, np.repeat(knots, mults), poles, weights)
+            return cls(degree, np.repeat(knots, mults), poles, weights, domain=domain)
         poles = np.asarray(poles, dtype=float)
         weights = np.ones(len(poles)) if weights is None else np.asarray(weights, dtype=float)
         period = knots[-1] - knots[0]
@@ -82,23 +93,26 @@ class NurbsCurve:
                              f"poles, got {len(poles)}")
         p = int(degree)
         n = len(one_period)
-        index = np.arange(-p, n + p + 1) + mults[0] - 1
+        index = np.arange(-p, periods * n + p + 1) + mults[0] - 1
         flat = one_period[index % n] + period * np.floor_divide(index, n)
-        wrap = np.arange(n + p) % n
-        return cls(p, flat, poles[wrap], weights[wrap], closed=True)
+        wrap = np.arange(periods * n + p) % n
+        width = periods * period if domain is None else domain[1] - domain[0]
+        return cls(p, flat, poles[wrap], weights[wrap], domain=domain,
+                   closed=math.isclose(width, period, rel_tol=1e-12))
 
     @property
     def domain(self):
-        return self.knots[self.degree], self.knots[-self.degree - 1]
+        return self._domain
 
     def homogeneous(self):
         """Poles in homogeneous coordinates (w*P, w)."""
         return np.column_stack([self.poles * self.weights[:, None], self.weights])
 
     def breaks(self):
-        """The distinct knots bounding the non-empty spans of the domain."""
-        k = self.knots[self.degree:len(self.knots) - self.degree]
-        return np.unique(k)
+        """The distinct knots bounding the non-empty spans of the domain (its ends included)."""
+        lo, hi = self._domain
+        inside = self.knots[(self.knots > lo) & (self.knots < hi)]
+        return np.unique(np.concatenate([[lo], inside, [hi]]))
 
     def point(self, u):
         """Points at parameters u; NaN outside the domain."""
@@ -181,45 +195,3 @@ def span_polynomials(curve):
     rounding = np.abs(coefficients[..., np.r_[[-2] * dim, -1]])
     return breaks, coefficients[..., :-2], rounding
 
-
-def extended(curve, lo, hi):
-    """The curve with its end spans' polynomials continued to the domain [lo, hi] (lo at or
-    before its start, hi at or after its end); clamped ends only.  Moving the p + 1 end knots
-    from a to lo changes only the poles P_0 .. P_(p-1), each the blossom of the first span at
-    its knots (P_i = b(t_(i+1), ..., t_(i+p))), which keeps every later span."""
-    start, end = curve.domain
-    if lo > start or hi < end:
-        raise ValueError(f"extended() widens a domain: [{lo}, {hi}] does not hold "
-                         f"[{start}, {end}]")
-    p = curve.degree
-    if not (np.all(curve.knots[:p + 1] == start) and np.all(curve.knots[-p - 1:] == end)):
-        raise ValueError("extended() needs clamped end knots")
-    knots, h = curve.knots.copy(), curve.homogeneous()
-    if lo < start:
-        knots, h = _extend_start(knots, h, p, lo)
-    if hi > end:
-        reversed_knots, reversed_h = _extend_start(-knots[::-1], h[::-1], p, -hi)
-        knots, h = -reversed_knots[::-1], reversed_h[::-1]
-    weights = h[:, -1]
-    return NurbsCurve(p, knots, h[:, :-1] / weights[:, None], weights, curve.closed, curve.origin)
-
-
-def _extend_start(knots, h, p, lo):
-    new_knots = knots.copy()
-    new_knots[:p + 1] = lo
-    new_h = h.copy()
-    for i in range(p):
-        new_h[i] = _blossom(knots, h, p, new_knots[i + 1:i + p + 1])
-    return new_knots, new_h
-
-
-def _blossom(knots, control, p, args):
-    """Blossom of the first span [knots[p], knots[p + 1]] of a clamped B-spline at `args`
-    (p values): de Boor's algorithm with a different argument at each level."""
-    d = [control[j].astype(float) for j in range(p + 1)]
-    for r in range(1, p + 1):
-        x = args[r - 1]
-        for j in range(p, r - 1, -1):
-            a = (x - knots[j]) / (knots[j + p + 1 - r] - knots[j])
-            d[j] = (1 - a) * d[j - 1] + a * d[j]
-    return d[p]

@@ -16,7 +16,8 @@ import numpy as np
 import Part
 
 from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
-from ..core.nurbs import extended, oriented
+from ..core.curvature import PARAMETER_SLACK
+from ..core.nurbs import oriented
 from ..core.offset import OffsetField
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
@@ -24,8 +25,6 @@ from ..core.offset import OffsetField
 # three 120-degree spans meet the angle at every sixth of the range).
 PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
 INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
-SLIVER_RTOL = 1e-6        # an end span this short, of the range, is merged with the next
-SLIVER_GAP_RTOL = 1e-12   # ... where that moves the curve by at most this, of its size
 CONICS = (Part.Circle, Part.Ellipse, Part.Hyperbola, Part.Parabola)
 CONIC_NAMES = [c.__name__ for c in CONICS]
 
@@ -58,7 +57,7 @@ def to_nurbs(curve, first, last):
         raise ValueError(f"the curve has no finite parameter range ({first}, {last}): "
                          "trim it to an edge first")
     if isinstance(curve, (Part.BSplineCurve, Part.BezierCurve)):
-        return _arrays(curve, first, last), None, None
+        return _arrays(curve, first, last)
     if isinstance(curve, Part.ArcOfConic):        # the conic an ArcOf... trims
         curve = next(getattr(curve, name) for name in CONIC_NAMES if hasattr(curve, name))
     if isinstance(curve, CONICS):
@@ -67,7 +66,7 @@ def to_nurbs(curve, first, last):
     converted = Part.Edge(curve, first, last).toNurbs().Edges[0]
     target_range = converted.ParameterRange
     target = converted.Curve
-    nurbs = _arrays(target, *target_range)
+    nurbs = _arrays(target, *target_range)[0]
     span = last - first
     if np.allclose(target_range, (first, last), rtol=0, atol=1e-12 * max(1.0, span)):
         scale = max(1e-300, float(np.ptp(nurbs.poles, axis=0).max()))
@@ -92,67 +91,38 @@ def _conic(curve, first, last):
 
 
 def _arrays(curve, first, last):
-    """The exact NurbsCurve of a B-spline or Bezier curve on [first, last], in its parameters.
-
-    Trimming a hair (SLIVER_RTOL of the range) away from a C2 knot would leave a sliver span,
-    whose polynomial has no digits left for curvature: the next span's polynomial is continued
-    over it instead (`extended`), where that moves the curve by at most SLIVER_GAP_RTOL."""
-    lo, hi = _without_slivers(curve, first, last)
-    nurbs = _segment(curve, lo, hi)
-    if (lo, hi) == (first, last):
-        return nurbs
-    merged = extended(nurbs, first, last)
-    scale = float(np.ptp(nurbs.poles, axis=0).max())
-    checks = np.array([first, (first + lo) / 2, (hi + last) / 2, last])
-    exact = np.array([tuple(curve.value(u)) for u in checks])
-    if np.abs(merged.point(checks) - exact).max() <= SLIVER_GAP_RTOL * scale:
-        return merged
-    return _segment(curve, first, last)
-
-
-def _without_slivers(curve, first, last):
-    """[first, last] with each end moved to a knot less than SLIVER_RTOL of the range inside,
-    where the curve is C2 (multiplicity <= degree - 2): curvature is continuous there, so the
-    sliver's curvature is the next span's up to O(sliver)."""
-    if not isinstance(curve, Part.BSplineCurve):
-        return first, last
-    knots, mults = np.array(curve.getKnots()), np.array(curve.getMultiplicities())
-    if curve.isPeriodic():      # the knots of every period the range reaches
-        period = curve.period()
-        turns = np.arange(np.floor((first - knots[0]) / period),
-                          np.ceil((last - knots[0]) / period) + 1)
-        knots = (knots[:-1, None] + period * turns).ravel()
-        mults = np.repeat(mults[:-1], len(turns))
-    inside = (knots > first) & (knots < last)
-    knots, smooth = knots[inside], mults[inside] <= curve.Degree - 2
-    sliver = SLIVER_RTOL * (last - first)
-    if knots.size and knots.min() - first < sliver and smooth[np.argmin(knots)]:
-        first = float(knots.min())
-    if knots.size and last - knots.max() < sliver and smooth[np.argmax(knots)]:
-        last = float(knots.max())
-    return first, last
-
-
-def _segment(curve, first, last):
-    piece = curve
-    if (first, last) != (curve.FirstParameter, curve.LastParameter):
-        piece = curve.copy()
-        piece.segment(first, last)
-    poles = np.array([tuple(p) for p in piece.getPoles()], dtype=float)
-    weights = np.array(piece.getWeights(), dtype=float)
-    degree = piece.Degree
-    if isinstance(piece, Part.BezierCurve):
-        # segment() rescales a Bezier piece to [0, 1]: the clamped knots put u back.
-        knots = np.repeat([first, last], degree + 1)
-        return NurbsCurve(degree, knots, poles, weights)
-    nurbs = NurbsCurve.from_knots_and_multiplicities(
-        degree, piece.getKnots(), piece.getMultiplicities(), poles, weights,
-        periodic=piece.isPeriodic())
-    whole_turn = curve.isPeriodic() and math.isclose(last - first, curve.period(),
-                                                     rel_tol=1e-12)
-    if whole_turn and not nurbs.closed:    # a closed edge starting off the curve's seam
-        return NurbsCurve(degree, nurbs.knots, nurbs.poles, nurbs.weights, closed=True)
-    return nurbs
+    """(NurbsCurve, to_curve, from_curve) of a B-spline or Bezier curve on [first, last]: the
+    whole curve's poles with that domain (`NurbsCurve`), so a trim keeps the curve's own
+    span polynomials, however short it is or close to a knot its ends fall (OCC's segment()
+    would make a sliver span there, or refuse).  A periodic curve is unrolled over the
+    periods the range reaches, the range moved by whole periods into the unrolled domain
+    (the maps add them back).  Ends past the curve's range by rounding are its ends."""
+    poles = np.array([tuple(p) for p in curve.getPoles()], dtype=float)
+    weights = np.array(curve.getWeights(), dtype=float)
+    degree = curve.Degree
+    lo, hi = curve.FirstParameter, curve.LastParameter
+    if isinstance(curve, Part.BezierCurve):
+        knots, mults, periodic = [lo, hi], [degree + 1] * 2, False
+    else:
+        knots, mults, periodic = curve.getKnots(), curve.getMultiplicities(), curve.isPeriodic()
+    shift, periods = 0.0, 1
+    if periodic:
+        period = hi - lo
+        shift = period * math.floor((first - lo) / period)
+        periods = max(1, math.ceil((last - shift - lo) / period - PARAMETER_SLACK))
+        hi = lo + periods * period
+    slack = PARAMETER_SLACK * (hi - lo)
+    start, end = first - shift, last - shift
+    if start < lo - slack or end > hi + slack:
+        raise ValueError(f"the edge's range [{first!r}, {last!r}] runs outside its curve's "
+                         f"[{curve.FirstParameter!r}, {curve.LastParameter!r}]")
+    domain = (min(max(start, lo), hi), max(min(end, hi), lo))
+    nurbs = NurbsCurve.from_knots_and_multiplicities(degree, knots, mults, poles, weights,
+                                                     periodic, periods, domain)
+    if shift == 0.0:
+        return nurbs, None, None
+    return nurbs, lambda u: np.asarray(u, dtype=float) - shift, \
+        lambda u: np.asarray(u, dtype=float) + shift
 
 
 def _mapper(source, target, source_range, target_range):

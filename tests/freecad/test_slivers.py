@@ -25,13 +25,12 @@ def periodic_spline():
 
 def check_against_the_curve(edge, curve):
     """Curvature against OCC's on the untrimmed curve (its segment() copy has the sliver too)
-    and no discontinuity (the curves are C2 at every knot).  On a sliver the next span's
-    curvature stands in for its own, off by (sliver length) x (jump of dkappa/du there)."""
+    and no discontinuity (the curves are C2 at every knot)."""
     report = fa.analyze(edge)
     first, last = edge.ParameterRange
     assert report.domain == pytest.approx((first, last), abs=1e-15 * (last - first))
     sliver, rest = first + np.array([0.0, 1e-9, 3e-9]), np.linspace(first, last, 41)[1:]
-    for u, rtol in ((sliver, 1e-7), (rest, 1e-10)):
+    for u, rtol in ((sliver, 1e-10), (rest, 1e-10)):
         occ = np.array([curve.curvature(x) for x in u])
         np.testing.assert_allclose(np.abs(report.curvature(u)), occ, rtol=rtol)
     assert report.discontinuities == []
@@ -62,8 +61,8 @@ def test_periodic_edge_over_the_seam_from_a_hair_beside_it(start):
 
 
 def test_a_real_corner_next_to_the_end_is_kept():
-    """A C0 knot (a tangent corner) a hair inside: continuing the next span would cut the
-    corner off, so the sliver stays, and so does the corner."""
+    """A C0 knot (a tangent corner) a hair inside the edge: the sliver before it is a span of
+    its own, and the corner is reported."""
     curve = Part.BSplineCurve()
     poles = [V(0, 0, 0), V(1, 1, 0), V(2, 1, 0), V(3, 0, 0), V(4, 2, 0), V(5, 2, 0), V(6, 0, 0)]
     curve.buildFromPolesMultsKnots(poles, [4, 3, 4], [0.0, 1.0, 2.0], False, 3)
