@@ -1,6 +1,6 @@
 # freecad-aesthetic: set-up, demo and tests on Debian (FreeCAD from Debian's packages).
 PYTHON   ?= /usr/bin/python3
-PACKAGES := freecad-python3 python3-numpy python3-scipy python3-matplotlib python3-pytest \
+PACKAGES := freecad-python3 python3-numpy python3-scipy python3-matplotlib python3-pytest python3-mpmath \
             python3-hypothesis xvfb xauth
 SUDO     := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 OUT      ?= $(CURDIR)/demo-output
@@ -12,7 +12,7 @@ LINK      = $(MOD_DIR)/freecad-aesthetic
 
 deps:
 	@if command -v freecadcmd >/dev/null && command -v xvfb-run >/dev/null && command -v xauth >/dev/null \
-	    && $(PYTHON) -c "import numpy, scipy, matplotlib, pytest, hypothesis" 2>/dev/null; then \
+	    && $(PYTHON) -c "import numpy, scipy, matplotlib, pytest, hypothesis, mpmath" 2>/dev/null; then \
 	  echo "dependencies: present"; \
 	else \
 	  echo "dependencies: installing $(PACKAGES)"; \
