@@ -448,10 +448,8 @@ def judge_length(j, out):
     a, b = j.case["a"], j.case["b"]
     length = j.rep.length
     coarse, fine = float_length(j, a, b)
-    if abs(coarse - fine) <= 1e-13 * fine and abs(length - fine) <= LENGTH_RTOL * fine:
-        pass
-    else:
-        exact = float(j.exact.arc_length(a, b, digits=20))
+    if not (abs(coarse - fine) <= 1e-12 * fine and abs(length - fine) <= LENGTH_RTOL * fine):
+        exact = float(j.exact.arc_length(a, b))
         if not abs(length - exact) <= LENGTH_RTOL * exact:
             out("length", f"reported {length:.15g}, exact {exact:.15g}, relative "
                           f"{(length - exact) / exact:.2e}")
@@ -539,8 +537,10 @@ def run(cases, deadline, label):
         if time.time() > deadline:
             break
         tried += 1
-        before = sum(counts.values())
+        before, began = sum(counts.values()), time.time()
         audit(case, record)
+        if time.time() - began > 10:
+            print(f"  slow: {time.time() - began:.0f} s for {case['name']}", file=sys.stderr)
         if sum(counts.values()) > before:
             counts["edges with a finding"] += 1
     return dict(label=label, edges=tried, seconds=round(time.time() - start, 1),

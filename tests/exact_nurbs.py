@@ -18,7 +18,8 @@ Curvature: kappa = |r' x r''| / |r'|^3, signed as (r' x r'') . n / |r'|^3 agains
 normal n; its derivative, with c = r' x r'' and c' = r' x r''':
     signed:   d kappa/du   = (c' . n) / |r'|^3 - 3 (c . n) (r' . r'') / |r'|^5
     unsigned: d |kappa|/du = (c . c') / (|c| |r'|^3) - 3 |c| (r' . r'') / |r'|^5.
-Arc length: mpmath.quad of |r'| on each knot span inside [a, b] (no kink inside a quadrature).
+Arc length: Gauss-Legendre (nodes computed at the working precision) of |r'| on each knot span
+inside [a, b] (no kink inside a rule), halved adaptively.
 
 A periodic curve in OCC's layout (n poles, the flat knots of one period as OCC's KnotSequence
 gives them) is unrolled over `periods` periods here, so parameters beyond the first period
@@ -31,6 +32,7 @@ import math
 import mpmath
 
 DIGITS = 50
+GAUSS_POINTS = 20
 
 
 def _mp(x):
@@ -61,7 +63,7 @@ class ExactNurbs:
                            for q, w in zip(poles, weights)]
             # control[k]: control points of the k-th derivative of the homogeneous curve
             self.control = [homogeneous]
-            for k in range(1, min(p, 3) + 1):
+            for k in range(1, p + 1):
                 prev, t, new = self.control[-1], self.knots, []
                 for i in range(len(prev) - 1):
                     gap = t[i + p + 1] - t[i + k]
@@ -130,7 +132,7 @@ class ExactNurbs:
         with mpmath.workdps(self.digits):
             u = _mp(u)
             span = self._span(u, side)
-            homogeneous = [self._de_boor(k, u, span) if k <= min(self.degree, 3)
+            homogeneous = [self._de_boor(k, u, span) if k <= self.degree
                            else [mpmath.mpf(0)] * 4 for k in range(order + 1)]
             w = [h[3] for h in homogeneous]
             r = []
@@ -191,25 +193,84 @@ class ExactNurbs:
             d1 = self.derivatives(u, 1, side)[1]
             return mpmath.sqrt(_dot(d1, d1))
 
-    def arc_length(self, a=None, b=None, digits=30):
-        """Arc length from a to b (default: the domain), by mpmath.quad per knot span."""
+    def arc_length(self, a=None, b=None, digits=DIGITS, rtol=1e-14, max_intervals=2000):
+        """Arc length from a to b (default: the domain): per knot span, GAUSS_POINTS-point
+        Gauss-Legendre at `digits` digits, halving an interval until its two halves agree
+        with it to rtol (the speed is smooth inside a span, so this converges fast)."""
         total = mpmath.mpf(0)
         cuts = self.breaks(a, b)
         with mpmath.workdps(digits):
+            nodes, weights = _gauss_legendre(GAUSS_POINTS, digits)
             for lo, hi in zip(cuts[:-1], cuts[1:]):
-                mid = (lo + hi) / 2
-                side = "right" if _mp(mid) < self.domain[1] else "left"
-                # the span of the midpoint, fixed for the whole interval: no span search at the
-                # quadrature's end points, which lie on knots
-                span = self._span(_mp(mid), side)
-                total += mpmath.quad(lambda u: self._speed_in_span(u, span), [_mp(lo), _mp(hi)])
+                if hi <= lo:
+                    continue
+                # the span of the midpoint, fixed for the interval: its ends lie on knots
+                span = self._span(_mp((lo + hi) / 2), "right")
+
+                def rule(x0, x1):
+                    h = (x1 - x0) / 2
+                    return h * sum(w * self._speed_in_span(x0 + h * (1 + x), span)
+                                   for x, w in zip(nodes, weights))
+                stack = [(_mp(lo), _mp(hi), rule(_mp(lo), _mp(hi)), 0)]
+                budget = max_intervals   # a cusp (speed -> 0) would halve without end
+                while stack:
+                    x0, x1, whole, depth = stack.pop()
+                    mid = (x0 + x1) / 2
+                    left, right = rule(x0, mid), rule(mid, x1)
+                    budget -= 1
+                    if abs(left + right - whole) <= rtol * abs(left + right) or depth > 30 \
+                            or budget <= 0:
+                        total += left + right
+                    else:
+                        stack += [(x0, mid, left, depth + 1), (mid, x1, right, depth + 1)]
         return total
 
     def _speed_in_span(self, u, span):
-        x0, x1 = self._de_boor(0, u, span), self._de_boor(1, u, span)
-        w, w1 = x0[3], x1[3]
-        d1 = [(b - w1 * a / w) / w for a, b in zip(x0[:3], x1[:3])]
+        """|r'| at u from the span's Taylor polynomial (Horner: O(p), not de Boor's O(p^2))."""
+        start, coefficients = self._taylor(span)
+        h = u - start
+        x = [mpmath.mpf(0)] * 4
+        for c in reversed(coefficients):
+            x = [v * h + a for v, a in zip(x, c)]
+        dx = [mpmath.mpf(0)] * 4
+        for k in range(len(coefficients) - 1, 0, -1):
+            dx = [v * h + k * a for v, a in zip(dx, coefficients[k])]
+        w, w1 = x[3], dx[3]
+        d1 = [(b - w1 * a / w) / w for a, b in zip(x[:3], dx[:3])]
         return mpmath.sqrt(_dot(d1, d1))
+
+    def _taylor(self, span):
+        """(t_span, [X^(k)(t_span) / k!]) of the homogeneous curve on a span."""
+        if not hasattr(self, "_taylor_cache"):
+            self._taylor_cache = {}
+        if span not in self._taylor_cache:
+            with mpmath.workdps(self.digits):
+                start = self.knots[span]
+                self._taylor_cache[span] = start, [
+                    [c / mpmath.factorial(k) for c in self._de_boor(k, start, span)]
+                    for k in range(self.degree + 1)]
+        return self._taylor_cache[span]
+
+
+def _gauss_legendre(points, digits, _cache={}):
+    """Gauss-Legendre nodes and weights on [-1, 1] at `digits` digits (Newton on P_n)."""
+    if (points, digits) not in _cache:
+        nodes, weights = [], []
+        for i in range(1, points + 1):
+            x = mpmath.cos(mpmath.pi * (i - mpmath.mpf(1) / 4) / (points + mpmath.mpf(1) / 2))
+            for _ in range(100):
+                p0, p1 = mpmath.mpf(1), x
+                for n in range(2, points + 1):
+                    p0, p1 = p1, ((2 * n - 1) * x * p1 - (n - 1) * p0) / n
+                dp = points * (x * p1 - p0) / (x * x - 1)
+                step = p1 / dp
+                x -= step
+                if abs(step) < mpmath.mpf(10) ** (-digits):
+                    break
+            nodes.append(x)
+            weights.append(2 / ((1 - x * x) * dp * dp))
+        _cache[(points, digits)] = nodes, weights
+    return _cache[(points, digits)]
 
 
 def from_part_curve(curve, digits=DIGITS):
