@@ -36,7 +36,8 @@ GAUSS_POINTS = 20
 
 
 def _mp(x):
-    return mpmath.mpf(float(x))
+    """x exactly as an mpf (a float is a dyadic rational; an mpf stays as it is)."""
+    return x if isinstance(x, mpmath.mpf) else mpmath.mpf(float(x))
 
 
 def _cross(a, b):
