@@ -57,6 +57,7 @@ JUMP_RTOL = 1e-6           # a true jump: one-sided curvatures differ by this (r
 CONTINUOUS_RTOL = 1e-10    # ... and a knot where they agree this well has none
 TURN_SURE, TURN_NONE = 1e-6, 1e-10   # tangent turn (radians): surely a corner / surely none
 KAPPA_FLOOR = 1e-9         # |kappa| below this times the curve's max counts as zero
+STRAIGHT_RADIUS = 1e8      # ... and so does a radius this many times the edge's size
 LOCATION_RTOL = 1e-7       # a reported root checked for a sign change within this of its span
 NEAR_DOUBLE_RTOL = 1e-8    # two extrema whose |kappa| agree this well: ambiguous
 LENGTH_RTOL = 1e-10
@@ -81,9 +82,10 @@ class Judge:
         self.kappa, self.dkappa = self.float_curvature(self.u.ravel())
         self.kappa, self.dkappa = self.kappa.reshape(self.u.shape), self.dkappa.reshape(self.u.shape)
         size = case["edge"].BoundBox.DiagonalLength
-        # |kappa| below `floor` is zero: float noise, or a line's exact 1e-50 residue
+        # |kappa| below `floor` is zero: float noise, a line's exact 1e-50 residue, or a
+        # radius STRAIGHT_RADIUS times the edge's size (off its chord by 1e-9 of the size)
         self.kmax = max(np.nanmax(np.abs(self.kappa)), 1e-300)
-        self.floor = max(KAPPA_FLOOR * self.kmax, 1e-10 / max(size, 1e-300))
+        self.floor = max(KAPPA_FLOOR * self.kmax, 1 / (STRAIGHT_RADIUS * max(size, 1e-300)))
 
     def float_curvature(self, u):
         """(kappa, d|kappa|/du) by OCC's derivatives (signed kappa when planar)."""
