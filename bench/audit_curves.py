@@ -108,11 +108,16 @@ def random_case(seed):
     curve.buildFromPolesMultsKnots([FreeCAD.Vector(*p) for p in poles], mults, list(knots),
                                    periodic, degree, list(weights))
     a, b, trim = gen_trim(rng, curve, periodic)
+    try:
+        edge = Part.Edge(curve, a, b)
+    except Part.OCCError:   # OCC refuses some tiny trims: the whole curve instead
+        a, b, trim = curve.FirstParameter, curve.LastParameter, "whole (OCC refused the trim)"
+        edge = Part.Edge(curve, a, b)
     label = (f"seed {seed}: {kind}{' ' + wkind if wkind else ''} degree {degree}, "
              f"{len(knots) - 1} spans, {'planar' if planar else '3-D'}, scale {scale:.1e}, "
              f"trim {trim} [{a:.17g}, {b:.17g}]")
     return dict(name=label, seed=seed, curve=curve, a=float(a), b=float(b),
-                edge=Part.Edge(curve, a, b), planar=planar, normal=normal)
+                edge=edge, planar=planar, normal=normal)
 
 
 # -- corpus ---------------------------------------------------------------------------------------
