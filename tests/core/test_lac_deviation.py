@@ -41,8 +41,13 @@ def test_is_the_alpha_error(case, delta):
 
 
 def test_unit_free():
+    """Scaling by 1024 is exact in floating point: the deviation must not move at all.  A
+    scale of 1000 rounds every pole, and alpha (from the fourth derivatives) amplifies that
+    rounding to a few 1e-8 on these curves: the data's conditioning, not a unit."""
     alpha = 0.5
-    small, large = lac_report(alpha), lac_report(alpha, scale=1000.0)
-    for a in (alpha - 0.3, alpha + 0.2):
-        assert abs(small.lac_deviation(a) - large.lac_deviation(a)) < 1e-7  # rounding of x1000
-    assert large.lac_deviation(alpha) < 1e-4
+    small = lac_report(alpha)
+    for scale, tolerance in ((1024.0, 1e-13), (1000.0, 1e-7)):
+        large = lac_report(alpha, scale=scale)
+        for a in (alpha - 0.3, alpha + 0.2):
+            assert abs(small.lac_deviation(a) - large.lac_deviation(a)) < tolerance
+        assert large.lac_deviation(alpha) < 1e-4
