@@ -37,8 +37,8 @@ ROUNDING_RTOL = 1e-12         # a polynomial within this of its rounding bound, 
                               # coefficient, is zero: E for an arc
 STRAIGHT_RTOL = 64 * EPS      # N this close to its bound (magnitudes and
                               # first-order rounding of every factor) is zero: a straight span
-STRAIGHT_KAPPA = 1e-12        # |kappa| x the curve's size below this all over a span (a radius
-                              # of 1e12 sizes) is straight: no float data resolves such turning
+STRAIGHT_KAPPA = 1e-9         # |kappa| x the curve's size below this all over a span (a radius
+                              # of 1e9 sizes) is straight, as a drawing would call it
 CONSTANT_RTOL = 1e-9          # |kappa| this even over a span whose E vanishes: an arc
 CHECKPOINTS = 9
 KNOT_SNAP_TOL = 1e-9          # roots this close to a span end (in tau) belong to the knot
@@ -49,7 +49,7 @@ NOISE_PAIR_RTOL = 1e-9        # a max and a min next to each other whose curvatu
                               # well are one double root split by rounding: neither is real
 JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local |kappa|
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
-JUMP_ROUNDING_MARGIN = 1e3    # a jump at a knot must exceed this many times the rounding
+JUMP_ROUNDING_MARGIN = 1e2    # a jump at a knot must exceed this many times the rounding
                               # bound of both one-sided kappas (`_curvature_rounding`)
 RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, with the ends
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
@@ -467,6 +467,7 @@ class CurvatureField:
         kappa, g = self._local_at(i, tau)[:2]
         side = np.where(self.straight[i], 0, np.sign(kappa))
         trend = np.where(self.constant[i] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
+        trend = self._without_noise_trends(cuts, i, trend)
         broken = self.broken_knots()
         inner = np.arange(1, len(cuts) - 1)
         v = cuts[inner]
@@ -481,6 +482,19 @@ class CurvatureField:
         boundaries = np.concatenate([[0.0], v[kept], [float(self.spans)]])
         return self._without_noise_pairs(boundaries, kinds[kept].tolist(),
                                          [int(trend[0])] + after[kept].tolist())
+
+    def _without_noise_trends(self, cuts, spans, trends):
+        """Trends of the stretches between cuts, with those over which |kappa| changes by no
+        more than CONSTANT_RTOL (roots of an E that is rounding noise: an arc of high degree,
+        a sliver) taking the trend of the stretch before them, or 0 at the start of the curve
+        and after a constant one: they carry no extremum of their own."""
+        ends = np.abs([self._local_at(spans, cuts[:-1] - spans, order=2)[0],
+                       self._local_at(spans, cuts[1:] - spans, order=2)[0]])
+        with np.errstate(invalid="ignore"):
+            noise = np.abs(ends[1] - ends[0]) <= CONSTANT_RTOL * ends.max(axis=0)
+        own = ~noise | (trends == 0)
+        last = np.maximum.accumulate(np.where(own, np.arange(len(trends)), -1))
+        return np.where(own, trends, np.where(last >= 0, trends[np.maximum(last, 0)], 0))
 
     def _without_noise_pairs(self, boundaries, kinds, trends):
         """Drops each max-min pair side by side whose curvatures agree to NOISE_PAIR_RTOL:
