@@ -23,7 +23,9 @@ The macro API::
 
 Everything here runs headless; nothing imports the GUI.
 """
-from .core import CurvatureReport, analyze_nurbs
+from . import arguments
+from .core import CurvatureReport
+from .core import analyze_nurbs as _analyze_nurbs
 from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
@@ -36,7 +38,23 @@ def analyze(edge, name=None):
     """Curvature analysis of a Part.Edge or a Part curve (BSplineCurve, BezierCurve, or
     anything with toBSpline / toNurbs).  Parameters in the report are the edge's own."""
     from .fc.adapter import analyze_shape
-    return analyze_shape(edge, name)
+    return analyze_shape(edge, arguments.name("analyze", name, optional=True))
+
+
+def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):
+    """Curvature analysis of a NURBS curve given as arrays: degree >= 1, flat knots
+    (non-decreasing), poles (n, 2) or (n, 3), weights (n, positive; None: non-rational),
+    normal (None, or the plane normal a planar curve's signed curvature refers to); see
+    CurvatureReport.  No FreeCAD needed."""
+    where = "analyze_nurbs"
+    return _analyze_nurbs(
+        arguments.whole(where, "degree", degree, 1),
+        arguments.array(where, "knots", knots, "a sequence of finite numbers (flat knots)"),
+        arguments.array(where, "poles", poles, "an (n, 2) or (n, 3) array of finite numbers"),
+        None if weights is None else arguments.array(
+            where, "weights", weights, "None or a sequence of n positive numbers"),
+        None if normal is None else arguments.vector(where, "normal", normal),
+        arguments.name(where, name))
 
 
 def make_comb(source, **settings):

@@ -3,6 +3,7 @@ import FreeCAD
 import numpy as np
 import Part
 
+from .. import arguments
 from ..core import lac, lac_bspline, tcubic
 
 
@@ -44,7 +45,9 @@ class TCubicSegment:
 
 def tcubic_hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     """fa.tcubic_hermite: FreeCAD vectors or sequences in, a TCubicSegment out."""
-    points = [tuple(v) for v in (p0, t0, p1, t1)]
+    points = arguments.hermite_ends("tcubic_hermite", p0, t0, p1, t1)
+    a, c, alpha = (arguments.real("tcubic_hermite", n, v, optional=True, positive=n == "a")
+                   for n, v in (("a", a), ("c", c), ("alpha", alpha)))
     return TCubicSegment(tcubic.hermite(*points, a=a, c=c, alpha=alpha))
 
 
@@ -77,7 +80,9 @@ class LACHermiteSegment:
 def lac_hermite(p0, t0, p1, t1, alpha, tolerance=None):
     """fa.lac_hermite: FreeCAD vectors or sequences in, an LACHermiteSegment out; a warning in
     the Report view where the B-spline misses a tolerance (see within_tolerance)."""
-    points = [tuple(v) for v in (p0, t0, p1, t1)]
+    points = arguments.hermite_ends("lac_hermite", p0, t0, p1, t1)
+    alpha = arguments.real("lac_hermite", "alpha", alpha)
+    tolerance = arguments.tolerance("lac_hermite", tolerance, lac_bspline.DEFAULT_TOLERANCE)
     result = LACHermiteSegment(lac.hermite(*points, alpha), tolerance)
     if not result.within_tolerance:
         FreeCAD.Console.PrintWarning(f"lac_hermite: {result!r} misses its tolerance "
@@ -87,4 +92,5 @@ def lac_hermite(p0, t0, p1, t1, alpha, tolerance=None):
 
 def lac_feasible(p0, t0, p1, t1, alpha):
     """fa.lac_feasible: whether an LAC segment of slope alpha meets the G1 data."""
-    return lac.feasible(*[tuple(v) for v in (p0, t0, p1, t1)], alpha)
+    return lac.feasible(*arguments.hermite_ends("lac_feasible", p0, t0, p1, t1),
+                        arguments.real("lac_feasible", "alpha", alpha))

@@ -1,6 +1,10 @@
 """What the workbench's FeaturePython proxies share, as Draft's draftobjects/base.py does for
 Draft: properties declared in tables, the upgrade of files saved by an older version, and state
-saving for every FreeCAD version.  Headless: nothing here imports the GUI."""
+saving for every FreeCAD version, and the undo step of a make_* function.  Headless: nothing
+here imports the GUI."""
+from contextlib import contextmanager
+
+import FreeCAD
 
 PROXY_VERSION = 1
 READ_ONLY_OUTPUT = 1 | 8    # App::Prop_ReadOnly | App::Prop_Output: the object writes them
@@ -61,3 +65,30 @@ class FeatureProxy:
 
     __getstate__ = dumps
     __setstate__ = loads
+
+
+@contextmanager
+def transaction(document, name):
+    """One undo step for a make_* call on `document`: a transaction named `name`, opened when
+    undo is on and none is open (a GUI command opens its own, which is left alone), committed on success and
+    aborted on an exception.  Whatever the call added is removed on an exception, also with
+    undo off (headless documents), so a failed call leaves no half-made object (FreeCAD 0.20
+    crashes on a dangling link after an undo)."""
+    before = {obj.Name for obj in document.Objects}
+    # Without undo (UndoMode 0) there is no step to make, and FreeCAD 0.20 would keep the
+    # transaction active application-wide after the commit.
+    opened = document.UndoMode and not (document.HasPendingTransaction
+                                        or FreeCAD.getActiveTransaction())
+    if opened:
+        document.openTransaction(name)
+    try:
+        yield
+    except BaseException:
+        if opened:
+            document.abortTransaction()
+        for obj in document.Objects:
+            if obj.Name not in before:
+                document.removeObject(obj.Name)
+        raise
+    if opened:
+        document.commitTransaction()

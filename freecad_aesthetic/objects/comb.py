@@ -9,11 +9,14 @@ curve order), then the envelope through the tips as B-splines.  It recomputes wh
 changes.  Per tooth it keeps the data a view provider colours by (ToothCurvatures, ToothAlphas,
 ToothTrends; `tooth_colours(comb)` turns them into RGB), and the curvature extrema and
 inflections as MarkerPoints / MarkerKinds (properties, not geometry, so an exported comb holds
-only teeth and envelope).  A broken source (deleted object, missing or non-edge sub-element)
-empties the Shape and the data, prints the reason and leaves the object invalid.
+only teeth and envelope).  A broken source (deleted object, missing or non-edge sub-element) or
+a Scale that makes a tooth over MAX_TOOTH_RATIO times the edges' size (OCC's tolerances fail
+there) empties the Shape and the data, prints the reason and leaves the object invalid.
 
 Headless: nothing here imports the GUI.
 """
+import numbers
+
 import numpy as np
 
 import FreeCAD
@@ -23,7 +26,9 @@ from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, comb_size, envelop
                          tooth_colours as _tooth_colours)
 from ..core.curvature import CurvatureField
 from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
-from .base import FeatureProxy
+from .. import arguments
+from .base import FeatureProxy, transaction
+from .tcubic_segment import flag
 
 MODES = ("Curvature", "Radius", "Logarithmic")
 SIDES = ("Convex", "Concave")
@@ -31,6 +36,7 @@ DENSITY_MODES = ("Per span", "Per length")
 COLOURINGS = ("Alpha", "Trend", "None")
 MIN_TOOTH = 1e-6          # mm, and MIN_TOOTH_RTOL of the comb's size: shorter teeth are left
 MIN_TOOTH_RTOL = 1e-6     # out (invisible, and OCC makes no edge of coincident points)
+MAX_TOOTH_RATIO = 1e6     # longest tooth / the comb's size: beyond, OCC's tolerances break
 SOURCE_ERRORS = (ValueError, TypeError, IndexError, Part.OCCError)
 
 
@@ -109,9 +115,9 @@ class CurvatureComb(FeatureProxy):
                 raise ValueError("no source edges: the linked objects were deleted, or none "
                                  "were given")
             entries = self._cached_fields(curves)
+            shape, results, scale = build(obj, entries, comb_size(curves))
         except SOURCE_ERRORS as error:
             raise self._failure(obj, error) from None
-        shape, results, scale = build(obj, entries, comb_size(curves))
         if obj.AutoScale:
             obj.Scale = scale
         for name, value in results.items():
@@ -181,6 +187,11 @@ def build(obj, entries, size):
     markers, kinds = [], []
     for comb, entry in zip(combs, entries):
         drawn, bases, tips = comb.teeth(scale, flip, min_length)
+        tallest = np.linalg.norm(tips - bases, axis=1).max(initial=0.0)
+        if tallest > MAX_TOOTH_RATIO * size:
+            raise ValueError(f"Scale {scale:g} makes a tooth {tallest:.3g} mm long, more than "
+                             f"{MAX_TOOTH_RATIO:g} times the edges' size ({size:.3g} mm): "
+                             "lower Scale, or turn AutoScale on")
         teeth += [Part.makeLine(b, t) for b, t in zip(map(tuple, bases.tolist()),
                                                         map(tuple, tips.tolist()))]
         curvature.append(comb.curvature[drawn])
@@ -248,43 +259,54 @@ def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, 
     """A CurvatureComb on `source` in its document, recomputed; returns the object.
 
     source: a document object (all its edges), (object, ["Edge1", ...]), or a list of such.
-    scale: tooth length per unit of the mode's quantity; None scales automatically.
+    scale: tooth length per unit of the mode's quantity, a positive number; None scales
+    automatically.  A scale that makes a tooth longer than MAX_TOOTH_RATIO (1e6) times the
+    edges' size gives an invalid comb saying so.
     mode: 'curvature', 'radius' or 'logarithmic'.  side: 'convex' or 'concave'.
     per_span: teeth per knot span, unless spacing (arc length between teeth) is given.
     colouring: 'alpha', 'trend' or 'none'.  A broken source gives an invalid comb with the
     reason in the Report view (and in obj.getStatusString()), not an exception.
     """
+    where = "make_comb"
     links = _links(source)
-    settings = {"Mode": (mode, MODES), "Side": (side, SIDES), "Colouring": (colouring, COLOURINGS)}
+    settings = {"Mode": ("mode", mode, MODES), "Side": ("side", side, SIDES),
+                "Colouring": ("colouring", colouring, COLOURINGS)}
     chosen = {}
-    for prop, (value, options) in settings.items():
-        match = [o for o in options if o.lower() == str(value).lower()]
+    for prop, (argument, value, options) in settings.items():
+        match = [o for o in options if isinstance(value, str) and o.lower() == value.lower()]
         if not match:
-            raise ValueError(f"{prop.lower()} must be one of "
+            raise ValueError(f"{where}: {argument} must be one of "
                              f"{[o.lower() for o in options]}, got {value!r}")
         chosen[prop] = match[0]
-    if int(per_span) != per_span or not 1 <= per_span <= MAX_PER_SPAN:
-        raise ValueError(f"per_span must be a whole number from 1 to {MAX_PER_SPAN}, got "
-                         f"{per_span!r}")
-    if spacing is not None and not spacing > 0:
-        raise ValueError(f"spacing must be a positive length, got {spacing!r}")
+    scale = arguments.real(where, "scale", scale, optional=True, positive=True)
+    if not (isinstance(per_span, numbers.Integral) and not isinstance(per_span, bool)
+            and 1 <= per_span <= MAX_PER_SPAN):
+        whole = isinstance(per_span, numbers.Integral) and not isinstance(per_span, bool)
+        raise (ValueError if whole else TypeError)(
+            f"{where}: per_span must be a whole number from 1 to {MAX_PER_SPAN}, got "
+            f"{per_span!r}")
+    spacing = arguments.real(where, "spacing", spacing, optional=True, positive=True)
+    refine, envelope, markers = (flag(where, n, v) for n, v in (
+        ("refine", refine), ("envelope", envelope), ("markers", markers)))
+    name = arguments.name(where, name)
     first = links[0]
     document = (first if isinstance(first, FreeCAD.DocumentObject) else first[0]).Document
-    obj = document.addObject("Part::FeaturePython", name)
-    CurvatureComb(obj)
-    if FreeCAD.GuiUp:      # the GUI layer draws it; imported only with a GUI
-        from ..gui.comb_viewprovider import ViewProviderCurvatureComb
-        ViewProviderCurvatureComb(obj.ViewObject)
-    obj.Sources = links
-    for prop, value in chosen.items():
-        setattr(obj, prop, value)
-    obj.AutoScale = scale is None
-    if scale is not None:
-        obj.Scale = float(scale)
-    obj.TeethPerSpan = int(per_span)
-    if spacing is not None:
-        obj.DensityMode = "Per length"
-        obj.ToothSpacing = float(spacing)
-    obj.Refine, obj.Envelope, obj.Markers = bool(refine), bool(envelope), bool(markers)
-    obj.recompute(True)    # with the sources, if they are not computed yet
+    with transaction(document, name):
+        obj = document.addObject("Part::FeaturePython", name)
+        CurvatureComb(obj)
+        if FreeCAD.GuiUp:      # the GUI layer draws it; imported only with a GUI
+            from ..gui.comb_viewprovider import ViewProviderCurvatureComb
+            ViewProviderCurvatureComb(obj.ViewObject)
+        obj.Sources = links
+        for prop, value in chosen.items():
+            setattr(obj, prop, value)
+        obj.AutoScale = scale is None
+        if scale is not None:
+            obj.Scale = scale
+        obj.TeethPerSpan = int(per_span)
+        if spacing is not None:
+            obj.DensityMode = "Per length"
+            obj.ToothSpacing = spacing
+        obj.Refine, obj.Envelope, obj.Markers = refine, envelope, markers
+        obj.recompute(True)    # with the sources, if they are not computed yet
     return obj

@@ -21,12 +21,13 @@ import math
 import FreeCAD
 import Part
 
+from .. import arguments
 from ..core import lac
 from ..core.hermite import InfeasibleHermite, hermite_data
 from ..core.lac_bspline import DEFAULT_TOLERANCE
 from ..fc.segments import lac_hermite
 from . import tcubic_segment
-from .base import FeatureProxy
+from .base import FeatureProxy, transaction
 from .tcubic_segment import SOURCE_ERRORS, end_data, parse_ends, set_ends
 
 ERROR_NAMES = {"position": "PositionError", "curvature": "CurvatureError", "alpha": "AlphaError"}
@@ -153,18 +154,20 @@ def make_lac_segment(start, end, *, start_tangent=None, end_tangent=None, alpha=
     alpha: the LCG slope.  tolerance: a dict overriding position / curvature / alpha of
     fa.lac_hermite's defaults.  document: where to add it (default: the linked object's,
     else the active one)."""
-    ends, document = parse_ends(start, end, start_tangent, end_tangent, document)
-    unknown = set(tolerance or {}) - set(TOLERANCE_NAMES)
-    if unknown:
-        raise ValueError(f"unknown tolerance(s) {sorted(unknown)}: use {sorted(TOLERANCE_NAMES)}")
-    obj = document.addObject("Part::FeaturePython", name)
-    LACSegment(obj)
-    if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
-        from ..gui.lac_commands import ViewProviderLACSegment
-        ViewProviderLACSegment(obj.ViewObject)
-    set_ends(obj, ends)
-    obj.Alpha = float(alpha)
-    for key, value in (tolerance or {}).items():
-        setattr(obj, TOLERANCE_NAMES[key], float(value))
-    obj.recompute(True)
+    where = "make_lac_segment"
+    ends, document = parse_ends(where, start, end, start_tangent, end_tangent, document)
+    alpha = arguments.real(where, "alpha", alpha)
+    tolerance = arguments.tolerance(where, tolerance, TOLERANCE_NAMES)
+    name = arguments.name(where, name)
+    with transaction(document, name):
+        obj = document.addObject("Part::FeaturePython", name)
+        LACSegment(obj)
+        if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
+            from ..gui.lac_commands import ViewProviderLACSegment
+            ViewProviderLACSegment(obj.ViewObject)
+        set_ends(obj, ends)
+        obj.Alpha = alpha
+        for key, value in (tolerance or {}).items():
+            setattr(obj, TOLERANCE_NAMES[key], value)
+        obj.recompute(True)
     return obj

@@ -19,15 +19,18 @@ execute raises; the next recompute tries again).
 Headless: nothing here imports the GUI.
 """
 import FreeCAD
+import numpy as np
 import Part
 
+from .. import arguments
 from ..core.hermite import InfeasibleHermite
 from ..fc.adapter import container_placement, edges_of
-from .base import FeatureProxy
+from .base import FeatureProxy, transaction
 from ..fc.segments import tcubic_hermite
 
 ENDS = ("First", "Last")
-SOURCE_ERRORS = (ValueError, TypeError, IndexError, AttributeError, Part.OCCError)
+SOURCE_ERRORS = (ValueError, TypeError, IndexError, AttributeError,
+                 FreeCAD.Base.FreeCADError)   # OCC's (Part.OCCError) included
 
 
 # (type, name, group, tool tip, default): the settings, then the results the object writes.
@@ -165,6 +168,9 @@ def end_data(obj, link, which, reverse, at_start):
     if len(names) != 1:
         raise ValueError(f"{linked.Label}: link one edge, got sub-elements {names}")
     edge = linked_edge(obj, linked, names[0])
+    if edge.Degenerated:
+        raise ValueError(f"{linked.Label}.{names[0]} is a degenerated edge (a point, such as a "
+                         "sphere's pole): it has no tangent; link an edge that has one")
     u = edge.FirstParameter if which == "First" else edge.LastParameter
     tangent = edge.derivative1At(u)
     if tangent.Length == 0:
@@ -194,25 +200,37 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
     a, c: stretch and shear; auto=True searches them.  alpha: a target LCG slope for the
     choice.  document: where to add it (default: the linked object's, else the active one).
     """
-    ends, document = parse_ends(start, end, start_tangent, end_tangent, document)
-    obj = document.addObject("Part::FeaturePython", name)
-    TCubicSegment(obj)
-    if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
-        from ..gui.tcubic_commands import ViewProviderTCubicSegment
-        ViewProviderTCubicSegment(obj.ViewObject)
-    set_ends(obj, ends)
-    obj.A, obj.C, obj.Auto = float(a), float(c), bool(auto)
-    obj.UseTargetAlpha = alpha is not None
-    if alpha is not None:
-        obj.TargetAlpha = float(alpha)
-    obj.recompute(True)
+    where = "make_tcubic_segment"
+    ends, document = parse_ends(where, start, end, start_tangent, end_tangent, document)
+    a, c = arguments.real(where, "a", a, positive=True), arguments.real(where, "c", c)
+    alpha = arguments.real(where, "alpha", alpha, optional=True)
+    auto, name = flag(where, "auto", auto), arguments.name(where, name)
+    with transaction(document, name):
+        obj = document.addObject("Part::FeaturePython", name)
+        TCubicSegment(obj)
+        if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
+            from ..gui.tcubic_commands import ViewProviderTCubicSegment
+            ViewProviderTCubicSegment(obj.ViewObject)
+        set_ends(obj, ends)
+        obj.A, obj.C, obj.Auto = a, c, auto
+        obj.UseTargetAlpha = alpha is not None
+        if alpha is not None:
+            obj.TargetAlpha = alpha
+        obj.recompute(True)
     return obj
 
 
-def parse_ends(start, end, start_tangent, end_tangent, document):
-    """({"Start": ..., "End": ...}, document) for a make_* function's ends: each an edge end
-    (object, "EdgeN", "First" | "Last") or a point with its tangent.  The document defaults
-    to the linked object's, else the active one."""
+def flag(where, name, value):
+    """A bool argument (numpy's too); anything else is a TypeError naming it."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise TypeError(f"{where}: {name} must be True or False, got {value!r}")
+
+
+def parse_ends(where, start, end, start_tangent, end_tangent, document):
+    """({"Start": ..., "End": ...}, document) for the make_* function `where`'s ends: each an
+    edge end (object, "EdgeN", "First" | "Last") or a point with its tangent.  The document
+    defaults to the linked object's, else the active one."""
     ends = {}
     for prefix, value, tangent in (("Start", start, start_tangent), ("End", end, end_tangent)):
         label = prefix.lower()
@@ -220,12 +238,17 @@ def parse_ends(start, end, start_tangent, end_tangent, document):
             ends[prefix] = ("link", *_end_link(value))
             document = document or value[0].Document
         elif tangent is None:
-            raise ValueError(f"a numeric {label} point needs {label}_tangent")
+            raise ValueError(f"{where}: a numeric {label} point needs {label}_tangent")
         else:
-            ends[prefix] = ("point", FreeCAD.Vector(*value), FreeCAD.Vector(*tangent))
+            ends[prefix] = ("point", FreeCAD.Vector(*arguments.vector(where, label, value)),
+                            FreeCAD.Vector(*arguments.vector(where, f"{label}_tangent",
+                                                             tangent)))
+    if document is not None and not isinstance(document, FreeCAD.Document):
+        raise TypeError(f"{where}: document must be a FreeCAD document or None, got "
+                        f"{document!r}")
     document = document or FreeCAD.ActiveDocument
     if document is None:
-        raise ValueError("no document: pass document= or open one")
+        raise ValueError(f"{where}: no document: pass document= or open one")
     return ends, document
 
 
