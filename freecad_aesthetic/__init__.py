@@ -21,6 +21,13 @@ The macro API::
                                     # parametric LACSegment document object
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
+Every function checks its arguments first: a wrong kind is a TypeError, a bad value a
+ValueError, and the message names the function, the argument, what it got and what it takes
+(freecad_aesthetic.arguments).  Points and tangents: FreeCAD vectors or 2- / 3-sequences of
+finite numbers (points within ±1e100); alpha, a, c: finite real numbers (not bools; a > 0);
+tolerance: None or a dict of position / curvature / alpha, positive.  A make_* call is one
+undo step (its own transaction unless one is open), and one that fails leaves nothing behind.
+
 Everything here runs headless; nothing imports the GUI.
 """
 from . import arguments

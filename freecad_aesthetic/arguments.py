@@ -10,6 +10,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+MAX_COORDINATE = 1e100     # mm: far beyond any model, far below where squares overflow
 VECTOR = "a 3-vector of finite numbers (a FreeCAD Vector or a sequence of 2 or 3 numbers)"
 
 
@@ -72,8 +73,21 @@ def name(where, value, optional=False):
 
 
 def hermite_ends(where, p0, t0, p1, t1):
-    """The G1 data p0, t0, p1, t1 as four 3-tuples of floats."""
-    return [vector(where, n, v) for n, v in (("p0", p0), ("t0", t0), ("p1", p1), ("t1", t1))]
+    """The G1 data p0, t0, p1, t1 as four 3-tuples of floats.  Points must lie within
+    MAX_COORDINATE of the origin (the solvers square lengths: beyond ~1e154 they overflow);
+    a tangent, whose length is ignored, is divided by its largest coordinate, so that one of
+    any length (1e-200 or 1e300) keeps its direction through the solvers' norms."""
+    ends = []
+    for name, value in (("p0", p0), ("t0", t0), ("p1", p1), ("t1", t1)):
+        v = vector(where, name, value)
+        largest = max(map(abs, v))
+        if name.startswith("p") and largest > MAX_COORDINATE:
+            raise ValueError(f"{where}: {name} must have coordinates within "
+                             f"±{MAX_COORDINATE:g}, got {value!r}")
+        if name.startswith("t") and largest > 0:
+            v = tuple(x / largest for x in v)
+        ends.append(v)
+    return ends
 
 
 def array(where, name, value, accepts):

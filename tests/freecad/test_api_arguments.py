@@ -213,3 +213,23 @@ def test_segment_on_a_sphere_pole_says_so(doc, make):
     seg = make((sphere, "Edge1", "First"), (line, "Edge1", "First"))
     assert not seg.isValid() and not seg.Feasible and seg.Shape.isNull()
     assert "Ball.Edge1 is a degenerated edge" in seg.Status and "tangent" in seg.Status
+
+
+@pytest.mark.parametrize("function", SEGMENT_FUNCTIONS)
+def test_far_points_are_refused(function):
+    """At 1e150 the LAC solver overflowed (OverflowError, NaN errors) and at 1e160 both called
+    curved data straight: points beyond MAX_COORDINATE are a ValueError naming them."""
+    raises_naming(ValueError, function, "p1",
+                  lambda: SEGMENT_FUNCTIONS[function](P0, T0, (1e150, 0, 0), T1))
+
+
+@pytest.mark.parametrize("length", [1e-200, 1e-30, 1e30, 1e300])
+def test_a_tangent_of_any_length_gives_the_same_segment(length):
+    """A tangent's length is ignored: the poles are those of the unit tangents'."""
+    def poles(t0):
+        return [tuple(p) for p in fa.tcubic_hermite(P0, t0, P1, T1).curve.getPoles()]
+    assert poles((length, length, 0)) == pytest.approx(poles(T0), abs=1e-12)   # T0 = (1, 1, 0)
+    lac_unit = fa.lac_hermite(P0, T0, P1, T1, 0.5).curve.getPoles()
+    lac_scaled = fa.lac_hermite(P0, (length, length, 0), P1, T1, 0.5).curve.getPoles()
+    assert [tuple(p) for p in lac_scaled] == pytest.approx([tuple(p) for p in lac_unit],
+                                                            abs=1e-12)
