@@ -182,11 +182,12 @@ def end_data(obj, link, which, reverse, at_start):
     return edge.valueAt(u), -tangent if reverse else tangent
 
 
-def _end_link(end):
+def _end_link(where, label, end):
     """(object, "EdgeN", "First" | "Last") -> (LinkSub value, which)."""
     linked, subname, which = end
-    if which not in ENDS:
-        raise ValueError(f"the end must be one of {ENDS}, got {which!r}")
+    if not isinstance(subname, str) or which not in ENDS:
+        raise ValueError(f"{where}: {label} must be (object, 'EdgeN', 'First' | 'Last'), got "
+                         f"{end!r}")
     return (linked, [subname]), which
 
 
@@ -235,7 +236,7 @@ def parse_ends(where, start, end, start_tangent, end_tangent, document):
     for prefix, value, tangent in (("Start", start, start_tangent), ("End", end, end_tangent)):
         label = prefix.lower()
         if isinstance(value, tuple) and len(value) == 3 and hasattr(value[0], "TypeId"):
-            ends[prefix] = ("link", *_end_link(value))
+            ends[prefix] = ("link", *_end_link(where, label, value))
             document = document or value[0].Document
         elif tangent is None:
             raise ValueError(f"{where}: a numeric {label} point needs {label}_tangent")

@@ -124,6 +124,10 @@ def test_make_functions_name_bad_arguments(sketchy):
         (TypeError, "make_comb", "name", lambda: fa.make_comb(wave, name=None)),
         (TypeError, "make_tcubic_segment", "start", lambda: fa.make_tcubic_segment(
             None, P1, start_tangent=T0, end_tangent=T1)),
+        (ValueError, "make_tcubic_segment", "start", lambda: fa.make_tcubic_segment(
+            (wave, "Edge1", "Middle"), P1, end_tangent=T1)),
+        (ValueError, "make_lac_segment", "end", lambda: fa.make_lac_segment(
+            P0, (wave, 1, "First"), start_tangent=T0)),
         (TypeError, "make_tcubic_segment", "end_tangent", lambda: fa.make_tcubic_segment(
             P0, P1, start_tangent=T0, end_tangent="x")),
         (ValueError, "make_tcubic_segment", "a", lambda: fa.make_tcubic_segment(
@@ -172,6 +176,18 @@ def test_make_inside_an_open_transaction_leaves_it_alone(sketchy):
     assert doc.UndoNames == ["Command"]
     doc.undo()
     assert wave.Label == "Wave" and doc.getObject(comb) is None
+
+
+def test_make_inside_an_application_transaction_joins_it(sketchy):
+    """FreeCAD's GUI commands (openCommand) set the application's active transaction before
+    the document changes: the make_* call joins it too."""
+    doc, wave = sketchy
+    FreeCAD.setActiveTransaction("Command")
+    segment = fa.make_lac_segment(P0, P1, start_tangent=T0, end_tangent=T1, alpha=0.5).Name
+    FreeCAD.closeActiveTransaction()
+    assert doc.UndoNames == ["Command"]
+    doc.undo()
+    assert doc.getObject(segment) is None
 
 
 @pytest.mark.parametrize("undo_mode", [0, 1])

@@ -226,7 +226,7 @@ def test_make_checks_its_arguments(doc):
     arc, _ = edge_objects(doc)
     with pytest.raises(ValueError, match="start_tangent"):
         fa.make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), end_tangent=V(1, -1, 0))
-    with pytest.raises(ValueError, match="end must be one of"):
+    with pytest.raises(ValueError, match=r"start must be \(object, 'EdgeN', 'First' \| 'Last'\)"):
         fa.make_tcubic_segment((arc, "Edge1", "Middle"), V(1, 0, 0), end_tangent=V(1, -1, 0))
     obj = fa.make_tcubic_segment((arc, "Edge1", "Last"), V(10, 0, 0), end_tangent=V(1, -0.3, 0),
                                  alpha=0.3, name="Blend")
