@@ -30,7 +30,8 @@ def vector(where, name, value):
     if len(coordinates) not in (2, 3) or not all(map(_is_real, coordinates)):
         raise TypeError(f"{where}: {name} must be {VECTOR}, got {value!r}")
     if not all(math.isfinite(x) for x in coordinates):
-        raise ValueError(f"{where}: {name} must be {VECTOR}, got {value!r}: a NaN or infinite coordinate")
+        raise ValueError(f"{where}: {name} must be {VECTOR}, got {value!r}: a NaN or "
+                         "infinite coordinate")
     return tuple(float(x) for x in coordinates) + (0.0,) * (3 - len(coordinates))
 
 
@@ -46,6 +47,13 @@ def real(where, name, value, optional=False, positive=False):
     if not math.isfinite(value) or (positive and not value > 0):
         raise ValueError(f"{where}: {name} must be {accepts}, got {value!r}")
     return float(value)
+
+
+def flag(where, name, value):
+    """A bool (numpy's too): 1 or "no" would pass a truth test and mean something else."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise TypeError(f"{where}: {name} must be True or False, got {value!r}")
 
 
 def tolerance(where, value, known):

@@ -70,10 +70,10 @@ class FeatureProxy:
 @contextmanager
 def transaction(document, name):
     """One undo step for a make_* call on `document`: a transaction named `name`, opened when
-    undo is on and none is open (a GUI command opens its own, which is left alone), committed on success and
-    aborted on an exception.  Whatever the call added is removed on an exception, also with
-    undo off (headless documents), so a failed call leaves no half-made object (FreeCAD 0.20
-    crashes on a dangling link after an undo)."""
+    undo is on and none is open (a GUI command opens its own, which is left alone), committed
+    on success and aborted on an exception.  Whatever the call added is removed on an
+    exception, also with undo off (headless documents), so a failed call leaves no half-made
+    object (FreeCAD 0.20 crashes on a dangling link after an undo)."""
     before = {obj.Name for obj in document.Objects}
     # Without undo (UndoMode 0) there is no step to make, and FreeCAD 0.20 would keep the
     # transaction active application-wide after the commit.

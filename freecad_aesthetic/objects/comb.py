@@ -28,7 +28,6 @@ from ..core.curvature import CurvatureField
 from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
 from .. import arguments
 from .base import FeatureProxy, transaction
-from .tcubic_segment import flag
 
 MODES = ("Curvature", "Radius", "Logarithmic")
 SIDES = ("Convex", "Concave")
@@ -286,7 +285,7 @@ def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, 
             f"{where}: per_span must be a whole number from 1 to {MAX_PER_SPAN}, got "
             f"{per_span!r}")
     spacing = arguments.real(where, "spacing", spacing, optional=True, positive=True)
-    refine, envelope, markers = (flag(where, n, v) for n, v in (
+    refine, envelope, markers = (arguments.flag(where, n, v) for n, v in (
         ("refine", refine), ("envelope", envelope), ("markers", markers)))
     name = arguments.name(where, name)
     first = links[0]

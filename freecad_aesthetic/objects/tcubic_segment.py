@@ -19,7 +19,6 @@ execute raises; the next recompute tries again).
 Headless: nothing here imports the GUI.
 """
 import FreeCAD
-import numpy as np
 import Part
 
 from .. import arguments
@@ -205,7 +204,7 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
     ends, document = parse_ends(where, start, end, start_tangent, end_tangent, document)
     a, c = arguments.real(where, "a", a, positive=True), arguments.real(where, "c", c)
     alpha = arguments.real(where, "alpha", alpha, optional=True)
-    auto, name = flag(where, "auto", auto), arguments.name(where, name)
+    auto, name = arguments.flag(where, "auto", auto), arguments.name(where, name)
     with transaction(document, name):
         obj = document.addObject("Part::FeaturePython", name)
         TCubicSegment(obj)
@@ -219,13 +218,6 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
             obj.TargetAlpha = alpha
         obj.recompute(True)
     return obj
-
-
-def flag(where, name, value):
-    """A bool argument (numpy's too); anything else is a TypeError naming it."""
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    raise TypeError(f"{where}: {name} must be True or False, got {value!r}")
 
 
 def parse_ends(where, start, end, start_tangent, end_tangent, document):

@@ -86,7 +86,8 @@ def test_analyze_arguments():
     knots, poles = [0, 0, 0, 0, 1, 1, 1, 1], [(0, 0), (1, 1), (2, -1), (3, 0)]
     assert fa.analyze_nurbs(3, knots, poles).extrema
     for args, kind, argument in [
-            ((None, knots, poles), TypeError, "degree"), ((True, knots, poles), TypeError, "degree"),
+            ((None, knots, poles), TypeError, "degree"),
+            ((True, knots, poles), TypeError, "degree"),
             ((0, knots, poles), ValueError, "degree"), ((3, None, poles), TypeError, "knots"),
             ((3, "0011", poles), TypeError, "knots"), ((3, knots, None), TypeError, "poles"),
             ((3, knots, [(0, 0), (1,), (2, 1), (3, 0)]), TypeError, "poles"),
