@@ -21,9 +21,18 @@ The macro API::
                                     # parametric LACSegment document object
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
+Every function checks its arguments first: a wrong kind is a TypeError, a bad value a
+ValueError, and the message names the function, the argument, what it got and what it takes
+(freecad_aesthetic.arguments).  Points and tangents: FreeCAD vectors or 2- / 3-sequences of
+finite numbers (points within ±1e100); alpha, a, c: finite real numbers (not bools; a > 0);
+tolerance: None or a dict of position / curvature / alpha, positive.  A make_* call is one
+undo step (its own transaction unless one is open), and one that fails leaves nothing behind.
+
 Everything here runs headless; nothing imports the GUI.
 """
-from .core import CurvatureReport, analyze_nurbs
+from . import arguments
+from .core import CurvatureReport
+from .core import analyze_nurbs as _analyze_nurbs
 from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
@@ -36,12 +45,30 @@ def analyze(edge, name=None):
     """Curvature analysis of a Part.Edge or a Part curve (BSplineCurve, BezierCurve, or
     anything with toBSpline / toNurbs).  Parameters in the report are the edge's own."""
     from .fc.adapter import analyze_shape
-    return analyze_shape(edge, name)
+    return analyze_shape(edge, arguments.name("analyze", name, optional=True))
+
+
+def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):
+    """Curvature analysis of a NURBS curve given as arrays: degree >= 1, flat knots
+    (non-decreasing), poles (n, 2) or (n, 3), weights (n, positive; None: non-rational),
+    normal (None, or the plane normal a planar curve's signed curvature refers to); see
+    CurvatureReport.  No FreeCAD needed."""
+    where = "analyze_nurbs"
+    return _analyze_nurbs(
+        arguments.whole(where, "degree", degree, 1),
+        arguments.array(where, "knots", knots, "a sequence of finite numbers (flat knots)"),
+        arguments.array(where, "poles", poles, "an (n, 2) or (n, 3) array of finite numbers"),
+        None if weights is None else arguments.array(
+            where, "weights", weights, "None or a sequence of n positive numbers"),
+        None if normal is None else arguments.vector(where, "normal", normal),
+        arguments.name(where, name))
 
 
 def make_comb(source, **settings):
     """A CurvatureComb document object on `source` (a document object: all its edges;
-    (object, ["Edge1", ...]); or a list of such), recomputed.  Settings: scale (None: auto),
+    (object, ["Edge1", ...]); or a list of such), recomputed.  Settings: scale (None: auto;
+    else positive, and no tooth longer than 1e6 times the edges' size, or the comb is
+    invalid and says so),
     mode ('curvature' | 'radius' | 'logarithmic'), side ('convex' | 'concave'), per_span or
     spacing, refine, envelope, markers, colouring ('alpha' | 'trend' | 'none'), name; see
     freecad_aesthetic.objects.comb.make_comb."""
