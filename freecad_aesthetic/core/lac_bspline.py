@@ -19,11 +19,13 @@ parameter (Chebyshev points per span), and the span count grows (by the converge
 most 4x; 2x when the curvature is not monotone) until the position, curvature and alpha errors
 are within MARGIN of their tolerances and |kappa| is monotone.
 """
+import dataclasses
 import math
 
 import numpy as np
 from scipy.interpolate import BSpline
 
+from .hermite import InfeasibleHermite
 from .lac import _expm1_ratio, _log1p_ratio
 
 DEGREE = 7
@@ -37,6 +39,7 @@ CONVERGENCE_ORDER = {"position": DEGREE + 1, "curvature": DEGREE - 1, "alpha": D
 FIRST_STEP = 2.0          # theta + log rho per span to start with
 MAX_SPANS = 128
 SAMPLES_PER_SPAN = 24
+END_TANGENT_TOLERANCE = 1e-12   # rad: Precision::Angular, OCC's G1 test
 MARGIN = 0.8              # refine to this share of the tolerance: samples can miss a peak by ~10%
 
 
@@ -45,35 +48,86 @@ def bspline_of(segment, tolerance=None):
     from P0 to P1, in arc length or tangent angle (whichever needs fewer poles).
     tolerance: a dict overriding DEFAULT_TOLERANCE's entries.  errors: {position (relative to
     the chord), curvature (relative), alpha (absolute; nan for the circular arc, where alpha is
-    undefined)}, measured densely after construction.  Where the tolerance is out of reach (the
-    alpha of a nearly circular arc, which rounding swamps; a curvature ratio near the bound of
-    the region) the best B-spline found is returned with its errors: compare them.
+    undefined; not required below a log curvature ratio of tolerance curvature / alpha, where
+    rounding swamps it and the curvature tolerance leaves it open), tangent (largest end
+    tangent angle, rad)}, measured densely on the world poles.
 
-    ValueError for the segment that ends at the inflection (alpha < 0 on the region's bound):
-    its curvature is zero there, and a relative curvature error is not defined."""
+    The spans are built in the data's normalised frame (P0 at the origin, unit chord), so
+    nothing depends on where the data sits; the world poles start and end at P0, P1 exactly,
+    with the second and the last but one pole on the data's tangent lines.
+
+    InfeasibleHermite (reason 'precision') where no B-spline meets the tolerance, the end
+    tangents to END_TANGENT_TOLERANCE and a monotone |kappa| (a curvature ratio near the bound
+    of the region; end poles too
+    close together for their coordinates' digits to hold the tangent).  ValueError for the
+    segment that ends at the inflection (alpha < 0 on the region's bound): its curvature is
+    zero there, and a relative curvature error is not defined."""
     if segment.log_ratio == math.inf:
         raise ValueError("the segment ends at its inflection (zero curvature): a relative "
                          "curvature tolerance cannot hold there; move the data off the bound")
-    wanted = {k: MARGIN * v for k, v in dict(DEFAULT_TOLERANCE, **(tolerance or {})).items()}
-    results = [_refined(segment, wanted, parameter) for parameter in (ArcLength, TangentAngle)]
-    return min(results, key=lambda r: (r[0] > 1.0, len(r[1][2])))[1]
+    tolerance = dict(DEFAULT_TOLERANCE, **(tolerance or {}))
+    wanted = {k: MARGIN * v for k, v in tolerance.items()}
+    normalised = dataclasses.replace(segment, data=_normalised(segment.data))
+    results = [_refined(normalised, segment.data, wanted, parameter)
+               for parameter in (ArcLength, TangentAngle)]
+    degree, knots, poles, errors, monotone = min(
+        results, key=lambda r: (not r[1][4], r[0] > 1.0, len(r[1][2])))[1]
+    # A nearly circular arc (log_ratio below curvature / alpha tolerance) has an LCG slope that
+    # its curvature tolerance leaves undetermined, and rounding swamps kappa_s: alpha is waived.
+    waived = {"alpha"} if segment.log_ratio <= tolerance["curvature"] / tolerance["alpha"] else set()
+    misses = [f"{k} error {errors[k]:.2g} > {tolerance[k]:.2g}" for k in tolerance
+              if not errors[k] <= tolerance[k] and k not in waived]
+    if not errors["tangent"] <= END_TANGENT_TOLERANCE:
+        misses.append(f"end tangent off by {errors['tangent']:.2g} rad")
+    if not monotone:
+        misses.append("|kappa| not monotone")
+    if misses or not np.all(np.isfinite(poles)):
+        raise InfeasibleHermite(
+            f"the data is numerically too close to the bound of what an LAC B-spline of "
+            f"alpha = {segment.alpha:g} resolves in double precision ({'; '.join(misses)}); "
+            "move the larger end angle away from the region's bound or choose another alpha", "precision")
+    return degree, knots, poles, errors
 
 
-def _refined(segment, wanted, parameter):
-    """(excess, result): the first result within `wanted`, with excess 1, or the best found."""
+def _normalised(data):
+    """The data in its own normalised frame: P0 = 0, P1 = e1 = x, e2 = y (hermite.py)."""
+    def flat(v):
+        return np.array([v @ data.e1, v @ data.e2, 0.0])
+    x, y, z = np.eye(3)
+    return dataclasses.replace(data, p0=np.zeros(3), p1=x.copy(), t0=flat(data.t0),
+                               t1=flat(data.t1), normal=z, e1=x, e2=y, chord=1.0)
+
+
+def _to_world(poles, data):
+    """Normalised poles -> world: exact ends, the neighbouring poles on the tangent lines."""
+    world = data.to_world(poles[:, :2])
+    world[0], world[-1] = data.p0, data.p1
+    world[1] = data.p0 + data.chord * np.linalg.norm(poles[1] - poles[0]) * data.t0
+    world[-2] = data.p1 - data.chord * np.linalg.norm(poles[-1] - poles[-2]) * data.t1
+    return world
+
+
+def _refined(segment, world, wanted, parameter):
+    """(excess, result): the first result within `wanted` with a monotone |kappa|, with
+    excess 1, or the best found.  segment: in its normalised frame; world: the data."""
     spans = max(1, math.ceil(_measure(segment, segment.turn) / FIRST_STEP))
     best = None
     while True:
-        result = _construct(segment, spans, parameter)
-        errors, monotone = _errors(segment, result[1], result[2], parameter)
+        degree, knots, poles = _construct(segment, spans, parameter)
+        poles = _to_world(poles, world)
+        errors, monotone = _errors(segment, world, knots, poles, parameter)
         # errors fall as spans^-order: the factor by which spans must grow for each of them
         excess = max([(errors[k] / wanted[k]) ** (1 / CONVERGENCE_ORDER[k]) for k in wanted
-                      if errors[k] > wanted[k]], default=1.0) * (1.0 if monotone else 2.0)
+                      if not errors[k] <= wanted[k] and not math.isnan(errors[k])],
+                     default=1.0) * (1.0 if monotone else 2.0)
+        if parameter is ArcLength:   # normalised -> world arc length
+            knots = knots * world.chord
+        result = (degree, knots, poles, errors, monotone)
         if excess == 1.0:
-            return excess, (*result, errors)
+            return excess, result
         if best is not None and excess > 0.9 * best[0]:
             return best   # no progress: rounding dominates (alpha of a nearly circular arc)
-        best = (excess, (*result, errors))
+        best = (excess, result)
         if spans == MAX_SPANS:
             return best
         spans = min(MAX_SPANS, math.ceil(spans * min(4.0, max(1.25, 1.1 * excess))))
@@ -237,27 +291,38 @@ def planar_curvature(derivatives):
     return kappa, kappa_t / speed, (kappa_tt - kappa_t * speed_t / speed) / g
 
 
-def _errors(segment, knots, poles, parameter):
-    """Achieved errors at SAMPLES_PER_SPAN points inside every span, against the LAC at the
-    same parameter, and whether |kappa| is monotone there (dkappa/ds of one sign)."""
-    data = segment.data
-    plane = np.column_stack([data.e1, data.e2])
-    spline = BSpline(knots, (poles - data.p0) @ plane, DEGREE)
+def _errors(segment, world, knots, poles, parameter):
+    """Achieved errors of the world poles as OCC sees them, taken back to the normalised frame
+    by differences from P0 (which keep their digits), at SAMPLES_PER_SPAN points inside every
+    span against the normalised LAC at the same parameter; the end tangent angles; and
+    whether |kappa| is monotone there (dkappa/ds of one sign)."""
+    relative = poles - world.p0
+    plane = np.column_stack([world.e1, world.e2]) / world.chord
+    spline = BSpline(knots, relative @ plane, DEGREE)
     breaks = np.unique(knots)
-    # Chebyshev points: dense towards the knots, where r'''' jumps and the alpha error peaks
+    # Chebyshev points: dense towards the knots, where the 4th derivative jumps (alpha error)
     offsets = 0.5 - 0.5 * np.cos(np.pi * (np.arange(SAMPLES_PER_SPAN) + 0.5) / SAMPLES_PER_SPAN)
     u = (breaks[:-1, None] + np.diff(breaks)[:, None] * offsets).ravel()
-    kappa, kappa_s, kappa_ss = planar_curvature([spline(u, nu=n) for n in range(1, 5)])
+    with np.errstate(all="ignore"):
+        kappa, kappa_s, kappa_ss = planar_curvature([spline(u, nu=n) for n in range(1, 5)])
     theta = parameter.theta_of(segment, u)
-    position = np.linalg.norm(spline(u) - (segment.point(theta) - data.p0) @ plane, axis=1)
+    position = np.linalg.norm(spline(u) - segment.point(theta)[:, :2], axis=1)
     exact = segment.curvature(theta)
     trend = np.sign(kappa_s * np.sign(kappa[0]))
     monotone = bool(np.all(trend == trend[0]) and trend[0] != 0) or segment.log_ratio == 0
-    errors = {"position": float(position.max() / data.chord),
-              "curvature": float(np.max(np.abs(np.abs(kappa) - exact) / exact))}
+    errors = {"position": float(position.max()),
+              "curvature": float(np.max(np.abs(np.abs(kappa) - exact) / exact)),
+              "tangent": max(_angle(relative[1], world.t0),
+                             _angle(poles[-1] - poles[-2], world.t1))}
     if segment.log_ratio == 0:
         errors["alpha"] = math.nan
     else:
-        alpha = kappa * kappa_ss / kappa_s ** 2 - 1
+        with np.errstate(all="ignore"):
+            alpha = kappa * kappa_ss / kappa_s ** 2 - 1
         errors["alpha"] = float(np.max(np.abs(alpha - segment.alpha)))
     return errors, monotone
+
+
+def _angle(a, b):
+    """Angle between two vectors by atan2 (arccos loses every digit below ~1e-8 rad)."""
+    return math.atan2(float(np.linalg.norm(np.cross(a, b))), float(a @ b))

@@ -4,6 +4,7 @@ import numpy as np
 import Part
 
 from ..core import lac, lac_bspline, tcubic
+from ..core.hermite import InfeasibleHermite
 
 
 def bezier_bspline(poles):
@@ -52,11 +53,12 @@ class LACHermiteSegment:
     """What fa.lac_hermite returns.
 
     curve: a non-rational Part.BSplineCurve (degree 7, C3 knots) from p0 to p1 in the data's
-    plane, within `tolerance` of the log-aesthetic curve of slope `alpha`; errors: the
-    position (relative to the chord), curvature (relative) and alpha (absolute) errors measured
-    densely after construction; within_tolerance: whether all three hold (the alpha of a
-    nearly circular arc is swamped by rounding: then only position and curvature do);
-    segment: the exact core segment (lac.LACSegment)."""
+    plane, within `tolerance` of the log-aesthetic curve of slope `alpha`, starting and ending
+    at p0, p1 exactly with the data's tangents to 1e-12 rad; errors: the position (relative to
+    the chord), curvature (relative), alpha (absolute) and end tangent (rad) errors measured
+    densely after construction; within_tolerance: True (a B-spline that misses its tolerance
+    is not returned: lac_hermite raises instead); segment: the exact core segment
+    (lac.LACSegment)."""
 
     def __init__(self, segment, tolerance):
         self.segment, self.alpha = segment, segment.alpha
@@ -67,7 +69,7 @@ class LACHermiteSegment:
         self.curve.buildFromPolesMultsKnots([FreeCAD.Vector(*map(float, p)) for p in poles],
                                             [int(m) for m in mults], [float(k) for k in distinct],
                                             False, degree)
-        self.within_tolerance = all(not self.errors[k] > self.tolerance[k] for k in self.errors)
+        self.within_tolerance = True
 
     def __repr__(self):
         errors = ", ".join(f"{k} {v:.2g}" for k, v in self.errors.items())
@@ -75,16 +77,22 @@ class LACHermiteSegment:
 
 
 def lac_hermite(p0, t0, p1, t1, alpha, tolerance=None):
-    """fa.lac_hermite: FreeCAD vectors or sequences in, an LACHermiteSegment out; a warning in
-    the Report view where the B-spline misses a tolerance (see within_tolerance)."""
+    """fa.lac_hermite: FreeCAD vectors or sequences in, an LACHermiteSegment out; ValueError
+    for bad data, InfeasibleHermite where no segment meets the tolerances."""
     points = [tuple(v) for v in (p0, t0, p1, t1)]
-    result = LACHermiteSegment(lac.hermite(*points, alpha), tolerance)
-    if not result.within_tolerance:
-        FreeCAD.Console.PrintWarning(f"lac_hermite: {result!r} misses its tolerance "
-                                     f"{result.tolerance}\n")
-    return result
+    return LACHermiteSegment(lac.hermite(*points, alpha), tolerance)
 
 
 def lac_feasible(p0, t0, p1, t1, alpha):
-    """fa.lac_feasible: whether an LAC segment of slope alpha meets the G1 data."""
-    return lac.feasible(*[tuple(v) for v in (p0, t0, p1, t1)], alpha)
+    """fa.lac_feasible: whether lac_hermite returns a segment of slope alpha for the G1 data
+    (at the default tolerances; ValueError for bad data, as lac_hermite).  Outside the region
+    (lac.feasible) without solving; inside it, by building the segment, as data near the
+    region's bound may be beyond what double precision resolves."""
+    points = [tuple(v) for v in (p0, t0, p1, t1)]
+    if not lac.feasible(*points, alpha):
+        return False
+    try:
+        lac_hermite(*points, alpha)
+    except InfeasibleHermite:
+        return False
+    return True

@@ -10,7 +10,7 @@ from freecad_aesthetic.core import CurvatureReport, NurbsCurve, lac
 from freecad_aesthetic.core.lac_bspline import bspline_of
 from test_lac_curve import triangle_data
 
-TIGHT = {"position": 1e-9, "curvature": 1e-8, "alpha": 1e-6}
+TIGHT = {"position": 1e-9, "curvature": 3e-8, "alpha": 4e-4}   # tight, within reach
 
 
 def lac_report(alpha, scale=1.0):

@@ -1,0 +1,81 @@
+"""Seeded random G1 data for fa.lac_hermite / fa.lac_feasible (issue 9): every call returns a
+segment that meets its tolerances, checked by OCC (lac_checks), with lac_feasible True, or
+raises ValueError (InfeasibleHermite included) with lac_feasible False; nothing else."""
+import math
+import time
+
+import numpy as np
+import pytest
+
+import freecad_aesthetic as fa
+from freecad_aesthetic.core import lac
+from lac_checks import end_errors, log_radius_deviation, plane_error
+
+SEED, CASES = 20240609, 300
+SPECIAL_ALPHAS = (0.0, 1.0, -1.0, 1e-9, -1e-9, 1 + 1e-9, 1 - 1e-9, -1 + 1e-9, 2.0, 5.0, -5.0)
+
+
+def random_case(rng):
+    """(p0, t0, p1, t1, alpha): base angles of every kind, a random plane, scale and offset."""
+    alpha = float(rng.choice(SPECIAL_ALPHAS) if rng.random() < 0.4 else rng.uniform(-5, 5))
+    kind = rng.integers(5)
+    turn = {0: lambda: rng.uniform(0.05, 3.0), 1: lambda: 10 ** rng.uniform(-6, -1),
+            2: lambda: math.pi - 10 ** rng.uniform(-6, -1)}.get(kind, lambda: rng.uniform(0.05, 3))()
+    share = rng.uniform(0.5, 1.0)
+    if kind == 3:   # nearly symmetric
+        share = 0.5 + 10 ** rng.uniform(-15, -3)
+    larger = share * turn
+    if kind == 4 and not 0 <= alpha <= 1:   # near the bound of the region, either side
+        bound = lac.limit_chord_angle(alpha, turn)
+        larger = min(bound * (1 + rng.choice([-1, 1]) * 10 ** rng.uniform(-14, -3)),
+                     turn * (1 - 1e-12))
+    angles = [larger, turn - larger]
+    if rng.random() < 0.5:
+        angles.reverse()
+    if rng.random() < 0.5:
+        angles = [-a for a in angles]
+    rotation = np.linalg.qr(rng.normal(size=(3, 3)))[0] if rng.random() < 0.6 else np.eye(3)
+    scale = 10 ** rng.uniform(-9, 9)
+    offset = rng.normal(size=3) * scale * 10 ** rng.uniform(0, 4) if rng.random() < 0.5 else 0
+    if rotation is not None and np.array_equal(rotation, np.eye(3)):
+        offset = np.asarray(offset) * np.array([1.0, 1.0, 0.0])
+    def world(v, point):
+        return tuple(scale * rotation @ np.array([v[0], v[1], 0.0]) + (offset if point else 0))
+    t0 = (math.cos(angles[0]), math.sin(angles[0]))
+    t1 = (math.cos(angles[1]), -math.sin(angles[1]))
+    return world((0, 0), True), world(t0, False), world((1, 0), True), world(t1, False), alpha
+
+
+def check(p0, t0, p1, t1, alpha):
+    """'segment' (meeting every check), 'raised' (a ValueError, lac_feasible agreeing);
+    AssertionError otherwise."""
+    try:
+        seg = fa.lac_hermite(p0, t0, p1, t1, alpha)
+    except ValueError as error:
+        try:
+            feasible = fa.lac_feasible(p0, t0, p1, t1, alpha)
+        except ValueError:
+            feasible = False
+        assert not feasible, f"lac_feasible True but lac_hermite raised {error}"
+        return "raised"
+    assert fa.lac_feasible(p0, t0, p1, t1, alpha)
+    assert seg.within_tolerance
+    position, tangent = end_errors(seg.curve, p0, t0, p1, t1)
+    assert position <= 1e-12 and tangent <= 1e-12, (position, tangent)
+    assert plane_error(seg.curve, p0, t0, p1, t1) <= 1e-9
+    deviation, monotone = log_radius_deviation(seg.curve, alpha)
+    assert monotone and deviation <= 1e-4, deviation
+    return "segment"
+
+
+def test_random_data_either_meets_tolerances_or_raises():
+    rng = np.random.default_rng(SEED)
+    outcomes, failures, start = {"segment": 0, "raised": 0}, [], time.perf_counter()
+    for _ in range(CASES):
+        case = random_case(rng)
+        try:
+            outcomes[check(*case)] += 1
+        except AssertionError as error:
+            failures.append((case, str(error)[:120]))
+    print(f"{outcomes}, {time.perf_counter() - start:.1f} s")
+    assert not failures, f"{len(failures)} failures, first: {failures[:3]}"
