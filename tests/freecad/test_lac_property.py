@@ -79,3 +79,28 @@ def test_random_data_either_meets_tolerances_or_raises():
             failures.append((case, str(error)[:120]))
     print(f"{outcomes}, {time.perf_counter() - start:.1f} s")
     assert not failures, f"{len(failures)} failures, first: {failures[:3]}"
+
+
+ISSUE_CASES = [   # issue 9: a position error of 19.8 x chord returned; an OCC crash at alpha = 1
+    ((0, 0, 0), (math.cos(0.024678413841176104), math.sin(0.024678413841176104), 0), (10, 0, 0),
+     (math.cos(0.9351415617116698), -math.sin(0.9351415617116698), 0), 0.1404),
+    ((219.02655325056, -42.52472585882, -16.5), (-4.708488698250051, -0.0015481943500006423, 0),
+     (203.22608764345, -42.49787576681, -16.5), (-1.9356893799999852, 0.2608103688999819, 0), 1.0),
+]
+
+
+@pytest.mark.parametrize("case", ISSUE_CASES)
+def test_issue_cases_meet_tolerances_or_raise(case):
+    check(*case)
+
+
+@pytest.mark.parametrize("alpha", [-1.0, 0.5, 2.0])
+def test_nothing_depends_on_translation(alpha):
+    """The same data at the origin and where real data sits: ends exact and the same
+    curvature error (it once went from 3.9e-6 to 21 %)."""
+    t0, t1 = (1, 0.6, 0), (1, -0.3, 0)
+    near = fa.lac_hermite((0, 0, 0), t0, (10, 0, 0), t1, alpha)
+    shift = np.array([219.02655325056, -42.52472585882, -16.5])   # real data sits there
+    far = fa.lac_hermite(tuple(shift), t0, tuple(shift + (10, 0, 0)), t1, alpha)
+    assert check(tuple(shift), t0, tuple(shift + (10, 0, 0)), t1, alpha) == "segment"
+    assert far.errors["curvature"] <= 1e-5 and near.errors["curvature"] <= 1e-5
