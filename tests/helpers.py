@@ -15,6 +15,8 @@ import numpy as np
 from hypothesis import strategies as st
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The real CAD files, read in place beside the repository (never copied into it).
+CORPUS = os.path.normpath(os.path.join(REPO, "..", "shared", "corpus_real"))
 
 
 # -- an independent NURBS evaluator ------------------------------------------------------------
@@ -279,3 +281,20 @@ def run_fresh(script, tmp_path):
                          env=dict(os.environ, FREECAD_USER_HOME=str(home)))
     assert result.exists(), run.stdout[-3000:] + run.stderr[-3000:]
     return json.loads(result.read_text())
+
+
+def corpus_edges(name, kinds):
+    """The edges of corpus file `name` whose curves are instances of `kinds` (Part classes)."""
+    import Part
+    shape = Part.Shape()
+    shape.read(os.path.join(CORPUS, name))
+    edges = []
+    for edge in shape.Edges:
+        try:
+            curve = edge.Curve
+        except TypeError:      # a curve type FreeCAD does not wrap
+            continue
+        if isinstance(curve, kinds):
+            edges.append(edge)
+    assert edges, f"{name} has no {kinds} edge"
+    return edges

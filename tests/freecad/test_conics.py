@@ -1,7 +1,6 @@
 """Conic edges against their closed-form curvature, in the edge's own parameter, and against
 OCC's evaluation of the original edge (exact for conics); the corpus files read in place."""
 import math
-import os
 
 import FreeCAD
 import numpy as np
@@ -9,9 +8,9 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from helpers import corpus_edges
 
 V = FreeCAD.Vector
-CORPUS = "/work/shared/corpus_real"
 
 
 def ellipse_curvature(a, b, u):
@@ -77,22 +76,6 @@ def test_conic_extremum_is_its_vertex(name):
     report = fa.analyze(Part.Edge(curve, first, last))
     assert [(e.u, e.kind) for e in report.extrema] == [(pytest.approx(0, abs=1e-12), "max")]
     assert report.extrema[0].point == pytest.approx(tuple(curve.value(0)), rel=1e-15)
-
-
-def corpus_edges(name, kinds):
-    path = os.path.join(CORPUS, name)
-    shape = Part.Shape()
-    shape.read(path)
-    edges = []
-    for edge in shape.Edges:
-        try:
-            curve = edge.Curve
-        except TypeError:      # a curve type FreeCAD does not wrap
-            continue
-        if isinstance(curve, kinds):
-            edges.append(edge)
-    assert edges, f"{name} has no {kinds} edge"
-    return edges
 
 
 def worst_relative_error(edge, exact):

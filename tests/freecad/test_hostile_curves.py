@@ -7,9 +7,9 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from helpers import CORPUS
 
 V = FreeCAD.Vector
-CORPUS = "/work/shared/corpus_real"
 
 
 def random_spline(seed, rational=True, weights=None):

@@ -9,10 +9,10 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from helpers import CORPUS
 from test_conics import ellipse_curvature
 
 V = FreeCAD.Vector
-CORPUS = "/work/shared/corpus_real"
 Z = V(0, 0, 1)
 
 

@@ -9,9 +9,9 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from helpers import corpus_edges
 
 V = FreeCAD.Vector
-CORPUS = "/work/shared/corpus_real"
 
 
 def periodic_spline():
@@ -37,16 +37,8 @@ def check_against_the_curve(edge, curve):
 
 
 def test_trj3_periodic_edges_have_no_false_jump():
-    shape = Part.Shape()
-    shape.read(f"{CORPUS}/trj3_s1-ct-214.stp")
-    edges = []
-    for edge in shape.Edges:
-        try:
-            curve = edge.Curve
-        except TypeError:          # a curve type FreeCAD does not wrap
-            continue
-        if isinstance(curve, Part.BSplineCurve) and curve.isPeriodic():
-            edges.append(edge)
+    edges = [e for e in corpus_edges("trj3_s1-ct-214.stp", Part.BSplineCurve)
+             if e.Curve.isPeriodic()]
     slivers = [e for e in edges if 0 < 1.0 - e.ParameterRange[0] < 1e-7]
     assert len(slivers) >= 6
     for edge in edges:
