@@ -26,7 +26,8 @@ class InfeasibleHermite(ValueError):
     """Valid G1 data that the asked-for curve family cannot interpolate.
 
     reason: a short key ('s-shaped', 'straight', 'tangent-on-chord', 'turning', 'symmetric',
-    'outside-region') that a GUI can act on; the message says why and what would work."""
+    'outside-region', 'too-close': numerically too close to its bound) that a GUI can act on;
+    the message says why and what would work."""
 
     def __init__(self, message, reason=None):
         super().__init__(message)

@@ -69,6 +69,11 @@ A_SEARCH = np.geomspace(0.1, 10.0, 25)
 C_SEARCH = np.array([0.0, 0.125, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0])
 FOLD_STEP = 1e-5                  # central-difference step (of the domain) for a fold's slope
 SAME_SEGMENT = 1e-8               # poles this close (relative to the chord) are one solution
+SOLVER_STRETCH = (1e-3, 1e3)      # the a for which the solver keeps its digits (ValueError outside)
+SOLVER_SHEAR = 1e3                # largest |c| the solver takes
+SNAP_TOLERANCE = 1e-10            # largest move (x chord) of an inner pole onto its tangent line
+CURVATURE_CHECK = 1e-9            # relative: the Bezier's curvature against the closed form
+END_ANGLE = 1e-13                 # largest angle of the poles' end tangents from the data's
 _GAUSS16 = np.polynomial.legendre.leggauss(16)
 
 
@@ -443,8 +448,11 @@ def score(segment, target_alpha=None):
 
 
 def _segment(data, a, c, r, phi0, tau, backward, exact=True):
+    """The Segment for start angle phi0, or None where rounding leaves no usable one."""
     t0, t1 = (float(np.clip(at_turning(p, a, c), r.t_lo, r.t_hi)) for p in (phi0, phi0 + tau))
     h = t1 - t0
+    if not (h > 0 and np.isfinite(h)):
+        return None
     (d0, _, _), (d1, _, _) = derivatives(t0, a, c), derivatives(t1, a, c)
     chord = h * np.array(_chord_over_h(t0, t1, a, c))
     z = np.array([[0.0, 0.0], h / 3 * d0, chord - h / 3 * d1, chord]) @ [1, 1j]
@@ -456,15 +464,55 @@ def _segment(data, a, c, r, phi0, tau, backward, exact=True):
     w = z / z[3]
     w = np.conj(w) if mirrored else w
     poles = data.to_world(np.column_stack([w.real, w.imag]))
-    poles[0], poles[3] = data.p0, data.p1
+    if not np.all(np.isfinite(poles)):
+        return None
+    # Ends exact to rounding: P0, P1 are the data's points and the inner poles lie on the
+    # data's tangent lines (a Bezier's end tangent is P1 - P0), at the solved distances.  The
+    # move is the solver's residual; past SNAP_TOLERANCE the snapped curve would not be this
+    # T-cubic any more, and the solution is dropped.  (A quick look's roots are interpolated:
+    # it keeps its poles and is never returned.)
+    scale = data.chord / abs(z[3])
+    if not exact:
+        return _finished(data, a, c, r, phi0, tau, backward, exact, (t0, t1), mirrored, poles,
+                         scale)
+    lengths = np.linalg.norm(poles[1] - poles[0]), np.linalg.norm(poles[3] - poles[2])
+    snapped = np.array([data.p0, data.p0 + lengths[0] * data.t0, data.p1 - lengths[1] * data.t1,
+                        data.p1])
+    if not (np.abs(snapped - poles).max() <= SNAP_TOLERANCE * data.chord
+            and _angle(snapped[1] - snapped[0], data.t0) <= END_ANGLE
+            and _angle(snapped[3] - snapped[2], data.t1) <= END_ANGLE):
+        return None     # (an inner pole too close to its end: rounding turns the tangent)
+    u = np.array([0.0, 0.5, 1.0])
+    t = t1 - u * h if backward else t0 + u * h
+    expected = np.abs(curvature(t, a, c)) / scale
+    if not np.all(np.abs(_bezier_curvature(snapped, u) - expected) <= CURVATURE_CHECK * expected):
+        return None     # rounding in the poles: the Bezier is no longer this T-cubic
+    return _finished(data, a, c, r, phi0, tau, backward, exact, (t0, t1), mirrored, snapped,
+                     scale)
+
+
+def _finished(data, a, c, r, phi0, tau, backward, exact, t_range, mirrored, poles, scale):
+    """The Segment with its alpha range, or None if alpha is not finite along it."""
     # alpha is sampled evenly in turning angle, its interior extrema refined (if exact).
     _, values = _refined_samples(lambda phi: alpha(at_turning(phi, a, c), a, c), phi0,
                                  phi0 + tau, ALPHA_SAMPLES, exact)
+    if not np.all(np.isfinite(values)):
+        return None
     trend = r.trend if not backward else {"increasing": "decreasing",
                                           "decreasing": "increasing"}[r.trend]
-    return Segment(float(a), float(c), (t0, t1), bool(backward), bool(mirrored), poles,
+    return Segment(float(a), float(c), t_range, bool(backward), bool(mirrored), poles,
                    (float(np.min(values)), float(np.max(values))), trend, (r.t_lo, r.t_hi),
-                   float(data.chord / abs(z[3])))
+                   float(scale))
+
+
+def _bezier_curvature(poles, u):
+    """|kappa| of the cubic Bezier with these (4, 3) poles at the parameters u."""
+    u = u[:, None]
+    d = np.diff(poles, axis=0)
+    dd = np.diff(d, axis=0)
+    d1 = 3 * ((1 - u) ** 2 * d[0] + 2 * u * (1 - u) * d[1] + u ** 2 * d[2])
+    d2 = 6 * ((1 - u) * dd[0] + u * dd[1])
+    return np.linalg.norm(np.cross(d1, d2), axis=1) / np.linalg.norm(d1, axis=1) ** 3
 
 
 def _check_family(a, c, zero_stretch=False):
@@ -475,6 +523,23 @@ def _check_family(a, c, zero_stretch=False):
                             if a == 0 else ""))
     if not np.isfinite(c):
         raise ValueError(f"the shear c must be a finite number, got {c!r}")
+
+
+def _angle(u, v):
+    """Angle between two 3-D vectors, accurate near 0 (atan2 of |cross| and dot)."""
+    return math.atan2(float(np.linalg.norm(np.cross(u, v))), float(np.dot(u, v)))
+
+
+def _check_solver_family(a, c):
+    """ValueError for an (a, c) outside the range the solver keeps its digits in."""
+    _check_family(1.0 if a is None else a, 0.0 if c is None else c)
+    lo, hi = SOLVER_STRETCH
+    if a is not None and not lo <= a <= hi:
+        raise ValueError(f"the stretch a = {a!r} is outside the range the T-cubic solver "
+                         f"supports, {lo:g} <= a <= {hi:g}")
+    if c is not None and not abs(c) <= SOLVER_SHEAR:
+        raise ValueError(f"the shear c = {c!r} is outside the range the T-cubic solver "
+                         f"supports, |c| <= {SOLVER_SHEAR:g}")
 
 
 def _check_shape(data):
@@ -509,6 +574,12 @@ def _solve(data, a, c, exact=True):
     """Every admissible segment for (a, c), unsorted and without duplicates; not exact: a
     quick look (roots interpolated between samples, folds not refined) that may miss or
     repeat solutions, for the coarse search of the automatic mode."""
+    return _solutions(data, a, c, exact)[0]
+
+
+def _solutions(data, a, c, exact=True):
+    """(`_solve`'s segments, how many roots were dropped as numerically unusable)."""
+    dropped = 0
     th0, th1 = abs(data.theta0), abs(data.theta1)
     tau = th0 + th1
     found = []
@@ -523,10 +594,11 @@ def _solve(data, a, c, exact=True):
         for backward, target in ((False, th0), (True, th1)):
             for phi0 in _roots(f, x, y, target, exact):
                 seg = _segment(data, a, c, r, phi0, tau, backward, exact)
-                if all(np.abs(seg.poles - s.poles).max() > SAME_SEGMENT * data.chord
+                dropped += seg is None
+                if seg is not None and all(np.abs(seg.poles - s.poles).max() > SAME_SEGMENT * data.chord
                        for s in found):
                     found.append(seg)
-    return found
+    return found, dropped
 
 
 @dataclass(frozen=True)
@@ -554,14 +626,15 @@ def hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     """
     data = hermite_data(p0, t0, p1, t1)
     _check_shape(data)
+    _check_solver_family(a, c)
     if a is None:
-        if c is not None:
-            _check_family(1.0, c)
         return _automatic(data, alpha, c)
     c = 0.0 if c is None else c
-    _check_family(a, c)
-    found = _best(_solve(data, a, c), alpha)
+    found, dropped = _solutions(data, a, c)
+    found = _best(found, alpha)
     if not found:
+        if dropped:
+            raise InfeasibleHermite(_too_close_message(data, a, c), "too-close")
         raise InfeasibleHermite(_outside_message(data, a, c), "outside-region")
     return HermiteResult(found[0], tuple(found), data, False)
 
@@ -598,7 +671,17 @@ def _automatic(data, target_alpha, c=None):
                                 "initial_simplex": simplex})
     a, c = math.exp(refined.x[0]), (abs(refined.x[1]) if c is None else c)
     found = _best(_solve(data, a, c), target_alpha)
+    if not found:
+        raise InfeasibleHermite(_too_close_message(data, a, c), "too-close")
     return HermiteResult(found[0], tuple(found), data, True)
+
+
+def _too_close_message(data, a, c):
+    return (f"the data is numerically too close to the bound of the T-cubic (a = {a:.6g}, "
+            f"c = {c:.6g}; base angles {data.theta0:.3g}, {data.theta1:.3g} rad): its segments "
+            "lose their digits in floating point (a tangent nearly along the chord, or a "
+            "segment reaching far out or to a cusp) and would miss the data's ends; turn the "
+            "tangent nearest the chord a little, try another a, or use an LAC segment")
 
 
 def _outside_message(data, a, c):
@@ -623,7 +706,7 @@ def feasible(p, q, a=1.0, c=0.0):
     """Whether G1 data whose normalised tangent intersection is (p, q) has a segment for (a, c).
 
     The same computation as the solver (about a millisecond): a live feasibility lamp."""
-    _check_family(a, c)
+    _check_solver_family(a, c)
     if not (q != 0 and np.isfinite(p) and np.isfinite(q)):
         return False
     theta0, theta1 = triangle_angles(p, abs(q))

@@ -1,0 +1,118 @@
+"""fa.tcubic_hermite on hostile data, judged by OCC on the returned Part.BSplineCurve.
+
+A returned segment must meet its ends to rounding (position <= 1e-12 x chord, tangent <= 1e-12
+rad: atan2 of |cross| and dot of OCC's first derivative against the data's tangent) and be the
+affine T-cubic (OCC's curvature against the closed form); otherwise the call raises a
+ValueError (InfeasibleHermite included), never another exception and never a NaN.
+"""
+import math
+import time
+
+import FreeCAD
+import numpy as np
+import pytest
+
+import freecad_aesthetic as fa
+from freecad_aesthetic.core import tcubic
+
+END_TOL = 1e-12
+
+
+def angle(u, v):
+    u, v = np.array(tuple(u), dtype=float), np.array(tuple(v), dtype=float)
+    return math.atan2(float(np.linalg.norm(np.cross(u, v))), float(u @ v))
+
+
+def closed_form_kappa(t, a, c):
+    dx, dy = 6 * t, 6 * c * t - 3 * t * t + 3
+    return 18 * a * (t * t + 1) / math.hypot(a * dx, dy) ** 3
+
+
+def end_errors(seg, p0, t0, p1, t1):
+    """(position x chord, tangent rad) at both ends, by OCC."""
+    curve, chord = seg.curve, np.linalg.norm(np.subtract(p1, p0))
+    position = max(np.linalg.norm(np.array(tuple(curve.value(u))) - p) for u, p in
+                   ((curve.FirstParameter, p0), (curve.LastParameter, p1))) / chord
+    tangent = max(angle(curve.getD1(u)[1], t) for u, t in
+                  ((curve.FirstParameter, t0), (curve.LastParameter, t1)))
+    return position, tangent
+
+
+def assert_is_the_tcubic(seg, p0, p1):
+    """The curvature at u = 1/2 from OCC's derivatives there (its curvature() calls a point
+    curved infinitely where |D1| < 1e-7, at small scales) is the closed form's at the mapped
+    t, scaled by the chords."""
+    t0, t1 = seg.t_range
+    chord = np.linalg.norm(tcubic.point(t1, seg.a, seg.c) - tcubic.point(t0, seg.a, seg.c))
+    scale = np.linalg.norm(np.subtract(p1, p0)) / chord
+    kappa = closed_form_kappa(0.5 * (t0 + t1), seg.a, seg.c) / scale
+    _, d1, d2 = (np.array(tuple(v), dtype=float) for v in seg.curve.getD2(0.5))
+    occ = np.linalg.norm(np.cross(d1, d2)) / np.linalg.norm(d1) ** 3
+    assert occ == pytest.approx(kappa, rel=1e-8)
+
+
+def frame(rng):
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    e1 = np.cross(axis, rng.normal(size=3))
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(axis, e1)
+
+
+def hostile_case(rng, i):
+    """G1 data in a random 3-D plane at a random scale, and a family (a, c) or None."""
+    th0, th1 = rng.uniform(0.05, 1.5, size=2)
+    kind = i % 6
+    if kind == 1:                                   # turning near 0
+        th0, th1 = rng.uniform(1e-4, 0.02, size=2)
+    elif kind == 2:                                 # turning near pi
+        th0 = rng.uniform(1.2, 1.9)
+        th1 = math.pi - th0 - 10 ** rng.uniform(-6, -2)
+    elif kind == 3:                                 # nearly symmetric
+        th1 = th0 * (1 + 10 ** rng.uniform(-11, -3))
+    elif kind == 4:                                 # a tangent 1e-16 .. 1e-7 from the chord
+        th0 = 10 ** rng.uniform(-16, -7)
+    elif kind == 5:
+        th1 = 10 ** rng.uniform(-16, -7)
+    scale = 10 ** rng.uniform(-9, 9)
+    e1, e2 = frame(rng)
+    p0 = rng.normal(size=3) * scale * 10 ** rng.uniform(-1, 2)
+    p1 = p0 + scale * rng.uniform(0.5, 2) * e1
+    t0, t1 = math.cos(th0) * e1 + math.sin(th0) * e2, math.cos(th1) * e1 - math.sin(th1) * e2
+    r = rng.random()
+    if r < 0.3:
+        a, c = None, None
+    elif r < 0.6:
+        a, c = 10 ** rng.uniform(-0.7, 0.7), rng.normal()
+    elif r < 0.7:
+        a, c = 10 ** rng.uniform(-300, -1), rng.choice([0.0, rng.normal()])
+    elif r < 0.8:
+        a, c = 10 ** rng.uniform(1, 300), rng.normal()
+    elif r < 0.9:
+        a, c = 10 ** rng.uniform(-1, 1), rng.choice([-1, 1]) * 10 ** rng.uniform(1, 300)
+    else:
+        a, c = None, rng.choice([-1, 1]) * 10 ** rng.uniform(-1, 300)
+    return (tuple(p0), tuple(t0), tuple(p1), tuple(t1)), a, c
+
+
+def test_hostile_data_gives_an_exact_segment_or_a_value_error():
+    rng = np.random.default_rng(2026)
+    worst, slowest, outcomes = [0.0, 0.0], 0.0, {}
+    for i in range(300):
+        data, a, c = hostile_case(rng, i)
+        start = time.perf_counter()
+        try:
+            seg = fa.tcubic_hermite(*data, a=a, c=c)
+        except ValueError as error:
+            assert str(error)
+            outcomes[type(error).__name__] = outcomes.get(type(error).__name__, 0) + 1
+            continue
+        finally:
+            slowest = max(slowest, time.perf_counter() - start)
+        errors = end_errors(seg, *data)
+        assert errors[0] <= END_TOL and errors[1] <= END_TOL, (i, a, c, errors)
+        assert_is_the_tcubic(seg, data[0], data[2]), (i, a, c)
+        worst = np.maximum(worst, errors)
+        outcomes["segment"] = outcomes.get("segment", 0) + 1
+    print(f"\nhostile: {outcomes}, worst ends {worst}, slowest {slowest:.3f} s")
+    assert outcomes.get("segment", 0) >= 15
