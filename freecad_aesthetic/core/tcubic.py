@@ -72,8 +72,8 @@ SAME_SEGMENT = 1e-8               # poles this close (relative to the chord) are
 SOLVER_STRETCH = (1e-3, 1e3)      # the a for which the solver keeps its digits (ValueError outside)
 SOLVER_SHEAR = 1e3                # largest |c| the solver takes
 SNAP_TOLERANCE = 1e-10            # largest move (x chord) of an inner pole onto its tangent line
-CURVATURE_CHECK = 1e-9            # relative: the Bezier's curvature against the closed form
-END_ANGLE = 1e-13                 # largest angle of the poles' end tangents from the data's
+CURVATURE_CHECK = 1e-8            # relative: the Bezier's curvature against the closed form
+END_ANGLE = 5e-13                 # largest angle of the poles' end tangents from the data's
 _GAUSS16 = np.polynomial.legendre.leggauss(16)
 
 

@@ -8,7 +8,7 @@ ValueError (InfeasibleHermite included), never another exception and never a NaN
 import math
 import time
 
-import FreeCAD
+import mpmath
 import numpy as np
 import pytest
 
@@ -43,7 +43,11 @@ def assert_is_the_tcubic(seg, p0, p1):
     curved infinitely where |D1| < 1e-7, at small scales) is the closed form's at the mapped
     t, scaled by the chords."""
     t0, t1 = seg.t_range
-    chord = np.linalg.norm(tcubic.point(t1, seg.a, seg.c) - tcubic.point(t0, seg.a, seg.c))
+    with mpmath.workdps(40):     # the chord of a short segment cancels in floating point
+        x0, x1 = (3 * mpmath.mpf(t) ** 2 - 9 for t in (t0, t1))
+        y0, y1 = (-mpmath.mpf(t) ** 3 + 3 * mpmath.mpf(t) for t in (t0, t1))
+        dx, dy = seg.a * (x1 - x0), seg.c * (x1 - x0) + (y1 - y0)
+        chord = float(mpmath.sqrt(dx * dx + dy * dy))
     scale = np.linalg.norm(np.subtract(p1, p0)) / chord
     kappa = closed_form_kappa(0.5 * (t0 + t1), seg.a, seg.c) / scale
     _, d1, d2 = (np.array(tuple(v), dtype=float) for v in seg.curve.getD2(0.5))
@@ -116,3 +120,57 @@ def test_hostile_data_gives_an_exact_segment_or_a_value_error():
         outcomes["segment"] = outcomes.get("segment", 0) + 1
     print(f"\nhostile: {outcomes}, worst ends {worst}, slowest {slowest:.3f} s")
     assert outcomes.get("segment", 0) >= 15
+
+
+def place(rng, points, tangents):
+    """2-D points and tangents onto a random plane in 3-D, at a random scale and offset."""
+    e1, e2 = frame(rng)
+    lift = np.column_stack([e1, e2])
+    scale = 10 ** rng.uniform(-9, 9)
+    origin = rng.normal(size=3) * scale * 10 ** rng.uniform(-1, 2)
+    return ([tuple(origin + scale * lift @ p) for p in points],
+            [tuple(lift @ t) for t in tangents])
+
+
+def known_segment(rng):
+    """(a, c, t0, t1) of a segment inside one monotone range (an infinite one cut 30 past
+    0 or its extremum), down to 1e-3 of it long."""
+    a = 10 ** rng.uniform(-3, 3) if rng.random() < 0.3 else 10 ** rng.uniform(-0.5, 0.5)
+    c = 0.0 if rng.random() < 0.3 else rng.normal() * 10 ** rng.uniform(-1, 3 * rng.random())
+    r = rng.choice(tcubic.monotone_ranges(a, c))
+    lo = r.t_lo if math.isfinite(r.t_lo) else min(r.t_hi, 0.0) - 30
+    hi = r.t_hi if math.isfinite(r.t_hi) else max(r.t_lo, 0.0) + 30
+    span = hi - lo
+    t0 = lo + span * rng.uniform(0, 0.9)
+    t1 = t0 + (hi - t0) * 10 ** rng.uniform(-3, 0)
+    return a, c, t0, t1
+
+
+def test_data_from_known_segments_gives_an_exact_segment_or_a_value_error():
+    """Feasible by construction (the poles of a known segment, in 3-D): the solver returns a
+    segment meeting the ends to rounding, or says the data is numerically too close."""
+    rng = np.random.default_rng(9)
+    outcomes, worst, slowest = {}, [0.0, 0.0], 0.0
+    for i in range(200):
+        a, c, t0, t1 = known_segment(rng)
+        poles = tcubic.bezier_poles(t0, t1, a, c)
+        if rng.random() < 0.5:
+            poles = poles[::-1]
+        (p0, p1), (d0, d1) = place(rng, poles[[0, 3]], [poles[1] - poles[0],
+                                                        poles[3] - poles[2]])
+        start = time.perf_counter()
+        try:
+            seg = fa.tcubic_hermite(p0, d0, p1, d1, a=a, c=c)
+        except ValueError as error:
+            key = getattr(error, "reason", None) or type(error).__name__
+            outcomes[key] = outcomes.get(key, 0) + 1
+            continue
+        finally:
+            slowest = max(slowest, time.perf_counter() - start)
+        errors = end_errors(seg, p0, d0, p1, d1)
+        assert errors[0] <= END_TOL and errors[1] <= END_TOL, (i, a, c, t0, t1, errors)
+        assert_is_the_tcubic(seg, p0, p1), (i, a, c, t0, t1)
+        worst = np.maximum(worst, errors)
+        outcomes["segment"] = outcomes.get("segment", 0) + 1
+    print(f"\nknown segments: {outcomes}, worst ends {worst}, slowest {slowest:.3f} s")
+    assert outcomes.get("segment", 0) >= 150
