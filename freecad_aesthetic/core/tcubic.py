@@ -712,7 +712,12 @@ def feasible(p, q, a=1.0, c=0.0):
     theta0, theta1 = triangle_angles(p, abs(q))
     p0, t0 = (0.0, 0.0), (math.cos(theta0), math.sin(theta0))
     t1 = (math.cos(theta1), -math.sin(theta1))
-    return bool(_solve(hermite_data(p0, t0, (1.0, 0.0), t1), a, c))
+    data = hermite_data(p0, t0, (1.0, 0.0), t1)
+    try:
+        _check_shape(data)      # what `hermite` refuses first (symmetric data, for one)
+    except InfeasibleHermite:
+        return False
+    return bool(_solve(data, a, c))
 
 
 def angle_intervals(tau, a=1.0, c=0.0):

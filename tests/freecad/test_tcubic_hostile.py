@@ -174,3 +174,32 @@ def test_data_from_known_segments_gives_an_exact_segment_or_a_value_error():
         outcomes["segment"] = outcomes.get("segment", 0) + 1
     print(f"\nknown segments: {outcomes}, worst ends {worst}, slowest {slowest:.3f} s")
     assert outcomes.get("segment", 0) >= 150
+
+
+@pytest.mark.parametrize("a, c, words", [
+    (1e-5, -0.24, "stretch a = 1e-05 is outside"),     # was: > 4 GiB and ~19 s
+    (1e-12, 0.0, "stretch a = 1e-12 is outside"),      # was: t0 = t1 and NaN poles
+    (1e-300, 0.0, "stretch a = 1e-300 is outside"),
+    (None, 1e300, "shear c = 1e\\+300 is outside"),    # was: numpy's LinAlgError
+    (1.0, -2e5, "shear c = -200000.0 is outside"),
+])
+def test_a_family_outside_the_supported_range_is_a_value_error(a, c, words):
+    with pytest.raises(ValueError, match=words):
+        fa.tcubic_hermite((0, 0, 0), (1, 1, 0), (10, 0, 0), (1, -0.3, 0), a=a, c=c)
+    with pytest.raises(ValueError, match=words):
+        tcubic.feasible(0.3, 0.2, 1.0 if a is None else a, 0.0 if c is None else c)
+
+
+@pytest.mark.parametrize("tilt", [1e-7, 1e-8, 1e-10, 1e-11])
+@pytest.mark.parametrize("a", [1.0, math.sqrt(6) / 3, None])
+def test_a_tangent_nearly_on_the_chord_gives_exact_ends_or_says_too_close(tilt, a):
+    """Was: tangent errors to 2.5e-2 rad, or a zero end derivative."""
+    p0, t0, p1, t1 = (0, 0, 0), (math.cos(tilt), math.sin(tilt), 0), (1, 0, 0), (1, -0.5, 0)
+    try:
+        seg = fa.tcubic_hermite(p0, t0, p1, t1, a=a)
+    except fa.InfeasibleHermite as error:
+        assert error.reason in ("too-close", "outside-region")
+        return
+    position, tangent = end_errors(seg, p0, t0, p1, t1)
+    assert position <= END_TOL and tangent <= END_TOL
+    assert np.linalg.norm(tuple(seg.curve.getD1(0)[1])) > 0
