@@ -45,6 +45,17 @@ a = sqrt(8/3) = 1.633 (paper 000 puts all three "near 1.5").  Below sqrt(6)/3 th
 drops at once (like the square root of sqrt(6)/3 - a), so the largest region is at sqrt(6)/3.
 With c != 0 one monotone range turns by more than pi and its region is unbounded.
 
+Ends to rounding.  A solution's poles are built in floating point, then snapped: P0, P1 are
+the data's points and the inner poles lie on the data's tangent lines at their solved
+distances (a Bezier's end tangent is the direction of P1 - P0), so the curve meets the data
+to rounding (tangents within END_ANGLE).  The snap moves a pole by the solver's residual; a
+solution it would move by more than SNAP_TOLERANCE x chord, or whose Bezier's curvature (at
+both ends and the middle) strays from the closed form by more than CURVATURE_CHECK, has lost
+its digits (a tangent nearly along the chord, a segment far out towards t = +-inf, a very
+short one) and is dropped; when every solution is dropped, hermite() says the data is
+numerically too close to the bound (InfeasibleHermite, reason 'too-close').  The solver takes
+SOLVER_STRETCH[0] <= a <= SOLVER_STRETCH[1] and |c| <= SOLVER_SHEAR (ValueError outside).
+
 Choice among solutions (the documented rule): the smallest spread of pointwise alpha along the
 segment (max - min, the straightest LCG), or, with a target alpha, the smallest largest
 deviation max |alpha - target|.  The automatic mode (a not given) applies the same measure over
@@ -220,7 +231,9 @@ def painted_family(stretches, c=0.0, t_range=(-2.5, 2.5), samples=401):
 
 def arc_length(t0, t1, a=1.0, c=0.0, tol=1e-13):
     """Arc length from t0 to t1: (t^3 + 3 t) between them for a = 1, c = 0, else composite
-    16-point Gauss-Legendre on panels halved until two levels agree to tol (relative)."""
+    16-point Gauss-Legendre on panels halved until two levels agree to tol times the whole
+    length (relative to a panel's own length, the panels at a near-cusp of a small a would
+    never settle and double in number each level: gigabytes)."""
     if a == 1 and c == 0:
         return (t1 ** 3 + 3 * t1) - (t0 ** 3 + 3 * t0)
 
@@ -234,10 +247,11 @@ def arc_length(t0, t1, a=1.0, c=0.0, tol=1e-13):
     edges = np.array([lo, *cuts, hi])
     lo, hi = edges[:-1], edges[1:]
     total, whole = 0.0, panel_sums(lo, hi)
+    allowed = tol * np.sum(whole)
     for _ in range(40):
         mid = 0.5 * (lo + hi)
         left, right = panel_sums(lo, mid), panel_sums(mid, hi)
-        done = np.abs(left + right - whole) <= tol * np.abs(left + right)
+        done = np.abs(left + right - whole) <= allowed
         total += np.sum((left + right)[done])
         lo, hi = np.concatenate([lo[~done], mid[~done]]), np.concatenate([mid[~done], hi[~done]])
         whole = np.concatenate([left[~done], right[~done]])
@@ -620,9 +634,11 @@ def hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
     Points and tangents take 2 or 3 coordinates; a tangent's length is ignored.  With a and c
     given (c defaults to 0 when only a is), every admissible segment is found and the best by
     `score` chosen; with a None the family is searched (module docstring), over a alone if c
-    is given.  alpha: a target LCG slope for the choice.  Raises ValueError for bad data
-    (hermite.hermite_data) and InfeasibleHermite when no segment exists, saying why and what
-    would work.
+    is given.  alpha: a target LCG slope for the choice.  The segment's poles meet the data's
+    points exactly and its tangents to END_ANGLE (module docstring).  Raises ValueError for
+    bad data (hermite.hermite_data) or an (a, c) outside the solver's range (1e-3 <= a <= 1e3,
+    |c| <= 1e3), and InfeasibleHermite when no segment exists or none keeps its digits,
+    saying why and what would work.
     """
     data = hermite_data(p0, t0, p1, t1)
     _check_shape(data)

@@ -18,7 +18,8 @@ def bezier_bspline(poles):
 class TCubicSegment:
     """What fa.tcubic_hermite returns.
 
-    curve: Part.BSplineCurve (degree 3, 4 poles) from p0 to p1 in the data's plane; a, c: the
+    curve: Part.BSplineCurve (degree 3, 4 poles) from p0 to p1 in the data's plane, its end
+    poles the data's points and its end tangents the data's to rounding; a, c: the
     family; t_range: (t0, t1) on the affine T-cubic; alpha_range: pointwise LCG slope along
     it; trend: |kappa| 'increasing' or 'decreasing' from p0 to p1; length; reversed, mirrored:
     how the T-cubic was laid onto the data; automatic: (a, c) searched for; solutions: every

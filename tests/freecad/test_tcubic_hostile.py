@@ -203,3 +203,15 @@ def test_a_tangent_nearly_on_the_chord_gives_exact_ends_or_says_too_close(tilt, 
     position, tangent = end_errors(seg, p0, t0, p1, t1)
     assert position <= END_TOL and tangent <= END_TOL
     assert np.linalg.norm(tuple(seg.curve.getD1(0)[1])) > 0
+
+
+@pytest.mark.parametrize("a, c", [(1e-3, -0.24), (1e-3, 1e3), (1e-3, -1e3), (1e3, 1e3),
+                                  (1e-3, 0.0), (1e3, 0.0)])
+def test_corners_of_the_supported_range(a, c):
+    """Was (a = 1e-3, c = 1e3): the arc length's panels doubled without end (MemoryError).
+    The length is OCC's; the ends exact."""
+    data = (0, 0, 0), (1, 1, 0), (10, 0, 0), (1, -0.3, 0)
+    seg = fa.tcubic_hermite(*data, a=a, c=c)
+    position, tangent = end_errors(seg, *data)
+    assert position <= END_TOL and tangent <= END_TOL
+    assert seg.length == pytest.approx(seg.curve.length(), rel=1e-9)
