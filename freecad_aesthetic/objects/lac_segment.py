@@ -28,7 +28,7 @@ from ..core.lac_bspline import DEFAULT_TOLERANCE
 from ..fc.segments import lac_hermite
 from . import tcubic_segment
 from .base import FeatureProxy, transaction
-from .tcubic_segment import SOURCE_ERRORS, end_data, parse_ends, set_ends
+from .tcubic_segment import SOURCE_ERRORS, add_segment, end_data, parse_ends, set_ends
 
 ERROR_NAMES = {"position": "PositionError", "curvature": "CurvatureError", "alpha": "AlphaError"}
 TOLERANCE_NAMES = {"position": "PositionTolerance", "curvature": "CurvatureTolerance",
@@ -160,11 +160,8 @@ def make_lac_segment(start, end, *, start_tangent=None, end_tangent=None, alpha=
     tolerance = arguments.tolerance(where, tolerance, TOLERANCE_NAMES)
     name = arguments.name(where, name)
     with transaction(document, name):
-        obj = document.addObject("Part::FeaturePython", name)
-        LACSegment(obj)
-        if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
-            from ..gui.lac_commands import ViewProviderLACSegment
-            ViewProviderLACSegment(obj.ViewObject)
+        obj = add_segment(document, name, LACSegment,
+                          ("..gui.lac_commands", "ViewProviderLACSegment"))
         set_ends(obj, ends)
         obj.Alpha = alpha
         for key, value in (tolerance or {}).items():

@@ -18,6 +18,8 @@ execute raises; the next recompute tries again).
 
 Headless: nothing here imports the GUI.
 """
+import importlib
+
 import FreeCAD
 import Part
 
@@ -206,17 +208,26 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
     alpha = arguments.real(where, "alpha", alpha, optional=True)
     auto, name = arguments.flag(where, "auto", auto), arguments.name(where, name)
     with transaction(document, name):
-        obj = document.addObject("Part::FeaturePython", name)
-        TCubicSegment(obj)
-        if FreeCAD.GuiUp:     # without a view provider a FeaturePython has no display mode
-            from ..gui.tcubic_commands import ViewProviderTCubicSegment
-            ViewProviderTCubicSegment(obj.ViewObject)
+        obj = add_segment(document, name, TCubicSegment,
+                          ("..gui.tcubic_commands", "ViewProviderTCubicSegment"))
         set_ends(obj, ends)
         obj.A, obj.C, obj.Auto = a, c, auto
         obj.UseTargetAlpha = alpha is not None
         if alpha is not None:
             obj.TargetAlpha = alpha
         obj.recompute(True)
+    return obj
+
+
+def add_segment(document, name, proxy_class, view_provider):
+    """A new Part::FeaturePython `name` with its proxy and, when the GUI is up (without one a
+    FeaturePython has no display mode), its view provider: (module relative to this package,
+    class name), imported only then."""
+    obj = document.addObject("Part::FeaturePython", name)
+    proxy_class(obj)
+    if FreeCAD.GuiUp:
+        module, cls = view_provider
+        getattr(importlib.import_module(module, __package__), cls)(obj.ViewObject)
     return obj
 
 
