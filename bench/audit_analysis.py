@@ -76,6 +76,12 @@ class Judge:
         self.exact = exact_nurbs.from_part_curve(self.curve)
         self.normal = np.array(rep.normal) if rep.planar else None
         self.breaks = self.exact.breaks(case["a"], case["b"])
+        # a whole periodic curve: the exact model is unrolled over three periods from a
+        period = self.curve.LastParameter - self.curve.FirstParameter
+        self.closed = self.curve.isPeriodic() and \
+            abs(case["b"] - case["a"] - period) <= 1e-12 * period
+        # ... and the seam is its knot nearest to b (b itself may be off it by rounding)
+        self.seam = min((float(t) for t in self.exact.knots), key=lambda t: abs(t - case["b"]))
         spans = [(lo, hi) for lo, hi in zip(self.breaks[:-1], self.breaks[1:]) if hi > lo]
         self.spans = spans
         self.u = np.array([[lo + (hi - lo) * x for x in SAMPLE_X] for lo, hi in spans])
@@ -171,7 +177,11 @@ def judge_jumps(j, out):
     width = j.case["b"] - j.case["a"]
     reported = [d.u for d in j.rep.discontinuities]
     j.true_jumps, j.continuous = [], []
-    for knot in j.breaks[1:-1]:
+    if j.closed:   # the seam is an interior point: the unrolled model holds both sides at b
+        reported = [j.seam if min(abs(u - j.case["a"]), abs(u - j.case["b"])) <= 1e-9 * width
+                    else u for u in reported]
+    seams = [j.seam] if j.closed else []
+    for knot in j.breaks[1:-1] + seams:
         if j.multiplicity(knot) <= j.exact.degree - 2:   # C2: kappa and tangent continuous
             j.continuous.append(knot)
             if _near(knot, reported, 1e-9 * width):
@@ -196,7 +206,7 @@ def judge_jumps(j, out):
         else:
             j.true_jumps.append(knot)   # ambiguous: either answer is accepted
     for u in reported:
-        if not _near(u, j.breaks[1:-1], 1e-9 * width):
+        if not _near(u, j.breaks[1:-1] + seams, 1e-9 * width):
             out("jump_false", f"u = {u:.17g}: a discontinuity reported off the knots")
 
 

@@ -59,16 +59,16 @@ SOLVER_STRETCH[0] <= a <= SOLVER_STRETCH[1] and |c| <= SOLVER_SHEAR (ValueError 
 Choice among solutions (the documented rule): the smallest spread of pointwise alpha along the
 segment (max - min, the straightest LCG), or, with a target alpha, the smallest largest
 deviation max |alpha - target|.  The automatic mode (a not given) applies the same measure over
-the family: a quick look on a grid over a (0.1 .. 10, geometric) and c (0 .. 4, unless given),
-then a Nelder-Mead refinement in (log a, c) from the best grid point.  The shear's sign does
-not matter: (a, -c) is the mirror image of (a, c) run backwards, so both give the same
+the family, a in [0.1, 10] and c in [0, 4] (unless given): tcubic_search's quick look over all
+members at once proposes, the exact solver decides among the best proposals.  The shear's sign
+does not matter: (a, -c) is the mirror image of (a, c) run backwards, so both give the same
 segments, and the search keeps c >= 0.
 """
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize, minimize_scalar
+from scipy.optimize import brentq, minimize_scalar
 
 from .hermite import InfeasibleHermite, hermite_data, triangle_angles, triangle_point
 
@@ -82,6 +82,8 @@ FOLD_STEP = 1e-5                  # central-difference step (of the domain) for 
 SAME_SEGMENT = 1e-8               # poles this close (relative to the chord) are one solution
 SOLVER_STRETCH = (1e-3, 1e3)      # the a for which the solver keeps its digits (ValueError outside)
 SOLVER_SHEAR = 1e3                # largest |c| the solver takes
+FINALISTS = 3                     # automatic mode: proposals solved exactly to choose from ...
+FINALISTS_TRIED = 12              # ... among this many best (some may lose their digits)
 SNAP_TOLERANCE = 1e-10            # largest move (x chord) of an inner pole onto its tangent line
 CURVATURE_CHECK = 1e-8            # relative: the Bezier's curvature against the closed form
 END_ANGLE = 5e-13                 # largest angle of the poles' end tangents from the data's
@@ -656,39 +658,31 @@ def hermite(p0, t0, p1, t1, a=None, c=None, alpha=None):
 
 
 def _automatic(data, target_alpha, c=None):
-    """Search a (and c unless given) for the best score: quick look on the grid, then
-    Nelder-Mead in (log a, c) or (log a) from the best grid point."""
-    def cost(a, c, exact=True):
-        found = _solve(data, a, abs(c), exact)
-        return min((score(s, target_alpha) for s in found), default=math.inf)
-
-    shears = C_SEARCH if c is None else [c]
-    best, a0, c0 = min((cost(a, y, exact=False), a, y) for a in A_SEARCH for y in shears)
-    if best == math.inf:
+    """The best-scoring member over a (and c unless given): tcubic_search's quick look
+    proposes, the exact solver decides among its FINALISTS best proposals."""
+    from .tcubic_search import SHEAR_RANGE, STRETCH_RANGE, search   # (it builds on this module)
+    proposals = search(data, target_alpha, c)
+    if not proposals:
         p, q = data.triangle
-        family = (f"a in [{A_SEARCH[0]:g}, {A_SEARCH[-1]:g}], "
-                  + (f"c in [0, {C_SEARCH[-1]:g}]" if c is None else f"c = {c:g}"))
+        family = (f"a in [{STRETCH_RANGE[0]:g}, {STRETCH_RANGE[1]:g}], "
+                  + (f"c in [0, {SHEAR_RANGE[1]:g}]" if c is None else f"c = {c:g}"))
         hint = ("use an LAC segment or split the data" if c is None else
                 "try the automatic mode with c free too (c=None)")
         raise InfeasibleHermite(
             f"no affine T-cubic ({family}) interpolates this data: its tangent intersection "
             f"(p, q) = ({p:.4g}, {abs(q):.4g}) lies outside all their regions; {hint}",
             "outside-region")
-    log_lo, log_hi = math.log(A_SEARCH[0]), math.log(A_SEARCH[-1])
-
-    def objective(v):
-        if not (log_lo <= v[0] <= log_hi and (c is not None or abs(v[1]) <= C_SEARCH[-1])):
-            return math.inf
-        return cost(math.exp(v[0]), v[1] if c is None else c)
-    start = np.array([math.log(a0), c0] if c is None else [math.log(a0)])
-    simplex = start + np.vstack([np.zeros(len(start)), 0.1 * np.eye(len(start))])
-    refined = minimize(objective, start, method="Nelder-Mead",
-                       options={"xatol": 1e-3, "fatol": 1e-6, "maxfev": 80,
-                                "initial_simplex": simplex})
-    a, c = math.exp(refined.x[0]), (abs(refined.x[1]) if c is None else c)
-    found = _best(_solve(data, a, c), target_alpha)
-    if not found:
-        raise InfeasibleHermite(_too_close_message(data, a, c), "too-close")
+    finalists = []
+    for a, shear in proposals[:FINALISTS_TRIED]:
+        found = _solve(data, a, abs(shear))
+        if found:
+            finalists.append(_best(found, target_alpha))
+            if len(finalists) == FINALISTS:
+                break
+    if not finalists:
+        a, shear = proposals[0]
+        raise InfeasibleHermite(_too_close_message(data, a, shear), "too-close")
+    found = min(finalists, key=lambda segments: score(segments[0], target_alpha))
     return HermiteResult(found[0], tuple(found), data, True)
 
 

@@ -100,7 +100,14 @@ def report_or_none(spec):
             fa.analyze(curve)
     if extent < CONFUSION:
         return curve, None
-    return curve, fa.analyze(curve)
+    try:
+        return curve, fa.analyze(curve)
+    except ValueError as error:
+        # refused for rounding: allowed at a near-cusp that OCC's derivatives confirm
+        if "cannot be computed in floating point" not in str(error) \
+                or not OccCurvature(curve, CUSP_SPEED_RTOL).blind_spots:
+            raise
+        return curve, None
 
 
 @SETTINGS
