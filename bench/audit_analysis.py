@@ -16,7 +16,9 @@ analysis.  Categories (one judge function each): crash, value_error (counted apa
 reason), plane, curvature, jump_missed / jump_false, inflection_missed / inflection_false,
 extremum_missed / extremum_false, length, arc_length, nan.  Ambiguous cases (a jump between the
 "surely" and "surely not" thresholds, a near-double extremum whose |kappa| varies less than
-NEAR_DOUBLE_RTOL) are not counted.  Reports and always exits 0.
+NEAR_DOUBLE_RTOL) are not counted; a reported extremum whose exact one lies in the stretch
+around it where |kappa| stays within NEAR_DOUBLE_RTOL is counted apart (extremum_displaced:
+its value is right, its place beyond floating point).  Reports and always exits 0.
 """
 import argparse
 import collections
@@ -136,9 +138,13 @@ def judge_plane(j, out):
     points = np.array([tuple(j.curve.value(float(u))) for u in j.u.ravel()])
     sigma = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)
     rounding = 1e-15 * np.abs(points).max() / max(sigma[0], 1e-300)
+    _, _, axes = np.linalg.svd(points - points.mean(axis=0))
     if case["planar"] is True and rounding < 1e-11:
         if not rep.planar:
             out("plane", f"planar curve analysed as 3-D (rounding/size {rounding:.1e})")
+        elif sigma[1] <= 1e-9 * sigma[0]:    # a straight piece: any plane through it is one
+            if abs(np.dot(rep.normal, axes[0])) > 1e-6:
+                out("plane", f"normal {rep.normal} not normal to the straight piece")
         elif abs(np.dot(rep.normal, case["normal"])) < 1 - 1e-9:
             out("plane", f"normal {rep.normal} vs true {tuple(case['normal'])}")
     elif case["planar"] is False and rep.planar and sigma[2] > 1e-6 * sigma[0]:
@@ -269,6 +275,10 @@ def judge_extrema(j, out):
             if not (before * after < 0 and (before > 0) == (kind == "max")):
                 before, after = j.exact_dabs(r - d), j.exact_dabs(r + d)
         if not before * after < 0:
+            if _turns_in_flat_stretch(j, r, kind):
+                out("extremum_displaced", f"{kind} at u = {r:.17g}: the exact one lies in the "
+                                          f"stretch where |kappa| is within {NEAR_DOUBLE_RTOL:g}")
+                continue
             out("extremum_false", f"{kind} at u = {r:.17g}: exact d|kappa|/du {before:.3g} / "
                                   f"{after:.3g} either side: no sign change")
         elif (before > 0) != (kind == "max"):
@@ -283,6 +293,22 @@ def judge_extrema(j, out):
         if left * right < 0 and min(abs(left), abs(right)) > scale:
             out("extremum_missed", f"kink at knot {knot:.17g}: d|kappa|/du {left:.3g} | "
                                    f"{right:.3g}, not reported")
+
+
+def _turns_in_flat_stretch(j, r, kind):
+    """Whether the exact d|kappa|/du changes sign the reported way within the stretch around
+    r where the exact |kappa| stays within NEAR_DOUBLE_RTOL of its value at r: there the
+    extremum's value is right and its place beyond floating point (a nearly circular arc)."""
+    lo, hi = j.span_of(r)
+    k = abs(j.exact_kappa(r))
+    d = LOCATION_RTOL * (hi - lo)
+    while d < hi - lo:
+        a, b = max(r - 10 * d, lo), min(r + 10 * d, hi)
+        if max(abs(abs(j.exact_kappa(x)) - k) for x in (a, b)) > NEAR_DOUBLE_RTOL * k:
+            break
+        d *= 10
+    before, after = j.exact_dabs(max(r - d, lo)), j.exact_dabs(min(r + d, hi))
+    return before * after < 0 and (before > 0) == (kind == "max")
 
 
 def _flat(k):
@@ -423,7 +449,7 @@ def show(result):
     print(f"\n== {result['label']}: {result['edges']} edges in {result['seconds']} s")
     order = ("crash", "value_error", "plane", "curvature", "jump_missed", "jump_false",
              "inflection_missed", "inflection_false", "extremum_missed", "extremum_false",
-             "length", "arc_length", "nan", "judge_error", "edges with a finding")
+             "extremum_displaced", "length", "arc_length", "nan", "judge_error", "edges with a finding")
     for category in order:
         print(f"  {category:22s} {result['counts'].get(category, 0):6d}")
     for category in order:

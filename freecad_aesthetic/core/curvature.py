@@ -18,6 +18,11 @@ with a coefficient-wise bound of their rounding, which tells an arc (E = 0) or a
 from a curve whose curvature merely varies little.  Values at points (curvature, its log
 derivatives, speed) come from the derivatives of r itself, not from the expanded products,
 which cancel where the curve slows down or straightens.
+Where floating point cannot resolve kappa on a span (its rounding bound above
+EXACT_ROUNDING_LIMIT: a sliver span of a high degree, a near-cusp, a nearly straight span whose
+curvature lies in the poles' last digits), that span's Taylor coefficients are computed in
+exact rational arithmetic from the stored poles (`nurbs.exact_span_taylor`) and rounded once;
+only what still cannot be resolved then raises ValueError (`_check_resolution`).
 Points are addressed in "span space" v = i + tau; `to_span_space` maps edge parameters to it.
 Arc length is adaptive Gauss-Kronrod on the speed (`arclength`); `at_arc_length` inverts it in
 bulk for placing samples.
@@ -28,7 +33,7 @@ import numpy as np
 
 from . import arclength
 from . import bernstein as bz
-from .nurbs import NurbsCurve, plane_basis, plane_normal, span_polynomials
+from .nurbs import NurbsCurve, exact_span_taylor, plane_basis, plane_normal, span_polynomials
 
 EPS = np.finfo(float).eps
 PARAMETER_SLACK = 1e-8        # of the range: a parameter this far past an end is that end
@@ -53,6 +58,9 @@ JUMP_ROUNDING_MARGIN = 1e2    # a jump at a knot must exceed this many times the
                               # bound of both one-sided kappas (`_curvature_rounding`)
 RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, with the ends
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
+EXACT_ROUNDING_LIMIT = 1e-9   # spans whose kappa may round by more (relative, down to
+                              # STRAIGHT_KAPPA / size) are redone in exact arithmetic ...
+EXACT_SPANS_LIMIT = 64        # ... if there are no more than this many
 KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
                               # added: 10..100 times the error seen) exceeds this is no answer
 STALL_RTOL = 1e-8             # |r''| below this (relative) where r' vanishes: the tangent is r'''
@@ -77,19 +85,16 @@ class CurvatureField:
         self.size = float(np.linalg.norm(np.ptp(poles, axis=0)))
         if self.size == 0:
             raise ValueError("degenerate curve: all its poles coincide")
+        matrix = np.eye(poles.shape[1])    # local = (pole - shift) @ matrix / size
         if poles.shape[1] == 2:
             self.normal = np.array([0.0, 0.0, 1.0])
-            local = poles
         else:
             self.normal = plane_normal(poles) if normal is None else _unit(normal)
             if normal is not None and np.ptp(poles @ self.normal) > 1e-9 * self.size:
                 raise ValueError("the curve does not lie in a plane with the given normal: "
                                  "pass normal=None to find its plane, or analyse it as 3-D")
-            if self.normal is None:
-                local = poles
-            else:
-                e1, e2 = plane_basis(self.normal)
-                local = np.column_stack([poles @ e1, poles @ e2])
+            if self.normal is not None:
+                matrix = np.column_stack(plane_basis(self.normal))
         self.planar = self.normal is not None
         self.beta = 1.0 if self.planar else 0.5
         self.rational = curve.rational
@@ -98,12 +103,19 @@ class CurvatureField:
                              f"{curve.weights.max():.3g}: past a ratio of "
                              f"{WEIGHT_RATIO_LIMIT:g} floating point cannot evaluate the curve; "
                              "rebuild it with moderate weights")
-        # Centre and scale to unit size: keeps the rational terms free of cancellation.
-        local = (local - local.mean(axis=0)) / self.size
+        # Centre (before projecting: a small curve far from the origin keeps its digits) and
+        # scale to unit size, which keeps the rational terms free of cancellation.
+        shift = poles.mean(axis=0)
+        local = (poles - shift) @ matrix / self.size
         _, taylor, rounding = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
                                                           curve.weights, domain=curve.domain))
         self._taylor, self._taylor_bound = _span_local(taylor, rounding)
         self._feature_polynomials()
+        unresolved = np.unique(self._resolution(EXACT_ROUNDING_LIMIT, STRAIGHT_KAPPA)[1])
+        if 0 < unresolved.size <= EXACT_SPANS_LIMIT:   # their digits, from exact arithmetic
+            self._taylor[:, :, unresolved], self._taylor_bound[:, :, unresolved] = \
+                exact_span_taylor(curve, self.breaks, unresolved, (matrix, shift, self.size))
+            self._feature_polynomials()
         self._check_resolution()
         self.quadrature_cuts, self._cut_arc = self._arc_table()
         self.length = float(self._cut_arc[-1])
@@ -414,20 +426,10 @@ class CurvatureField:
         is no answer, and neither is a span read from overflowing products.  A straight span
         (kappa = 0 exactly) and a cusp (r' lost in rounding: its kappa is a limit, not a
         value) are not asked."""
-        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
-        tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
-        index = np.repeat(np.arange(self.spans), len(nodes))
-        with np.errstate(invalid="ignore", over="ignore"):
-            kappa = np.abs(self._local_at(index, tau, order=2)[0])
-            error = self._curvature_rounding(index, tau)
-            relative = error / np.maximum(kappa, 1 / self.size)
-        # A straight span's kappa = 0 is exact (N vanishes), and a cusp's is no value.
-        speed = self._speed_at(index, tau)
-        relative = np.where(np.isfinite(kappa) & np.isfinite(speed), relative, np.inf)
-        relative = np.where(np.isnan(error) | self.straight[index], 0.0, relative)
-        worst = int(np.argmax(relative))
-        if relative[worst] > KAPPA_ROUNDING_LIMIT:
-            u = self.to_parameter(index[worst] + tau[worst])
+        relative, spans, tau = self._resolution(KAPPA_ROUNDING_LIMIT)
+        if relative.size:
+            worst = int(np.argmax(relative))
+            u = self.to_parameter(spans[worst] + tau[worst])
             weights = self.curve.weights
             raise ValueError(
                 f"the curvature near u = {u:.10g} cannot be computed in floating point to "
@@ -435,6 +437,23 @@ class CurvatureField:
                 + (f"the weights run from {weights.min():.3g} to {weights.max():.3g}; "
                    if self.rational else "")
                 + "rebuild the curve with moderate weights and no near-cusp")
+
+    def _resolution(self, limit, floor=1.0):
+        """(relative rounding, span, tau) where kappa's rounding bound (`_check_resolution`)
+        exceeds limit times max(|kappa|, floor / size)."""
+        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
+        tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
+        index = np.repeat(np.arange(self.spans), len(nodes))
+        with np.errstate(invalid="ignore", over="ignore"):
+            kappa = np.abs(self._local_at(index, tau, order=2)[0])
+            error = self._curvature_rounding(index, tau)
+            relative = error / np.maximum(kappa, floor / self.size)
+        # A straight span's kappa = 0 is exact (N vanishes), and a cusp's is no value.
+        speed = self._speed_at(index, tau)
+        relative = np.where(np.isfinite(kappa) & np.isfinite(speed), relative, np.inf)
+        relative = np.where(np.isnan(error) | self.straight[index], 0.0, relative)
+        bad = relative > limit
+        return relative[bad], index[bad], tau[bad]
 
     def _end_tangent(self, spans, tau):
         """Tangent direction at a span end, as the one-sided limit: where r' vanishes there

@@ -5,6 +5,7 @@ homogeneous polynomials (w*x, w*y[, w*z], w) of every non-empty knot span, each 
 variable tau in [0, 1]: the form in which curvature, its derivative and their roots are exact.
 """
 import math
+from fractions import Fraction
 
 import numpy as np
 from scipy.interpolate import BSpline
@@ -195,3 +196,71 @@ def span_polynomials(curve):
     rounding = np.abs(coefficients[..., np.r_[[-2] * dim, -1]])
     return breaks, coefficients[..., :-2], rounding
 
+
+
+def exact_span_taylor(curve, breaks, spans, transform):
+    """`span_polynomials`' Taylor coefficients of the given spans, computed exactly (rational
+    arithmetic on the stored knots, poles and weights) and already in `curvature._span_local`'s
+    frame (homogeneous coordinates scaled so that max |W_k| = 1, origin at the span's start
+    point); each is rounded once.  For spans where floating point cannot resolve the curvature
+    (a sliver span of a high degree: its shape lies in the poles' last digits).
+
+    transform: (matrix, shift, size): the local points are (pole - shift) @ matrix / size, as
+    the curvature field maps them (applied exactly to the float values).  Returns (taylor,
+    magnitude), each of shape (degree + 1, 2, len(spans), dim + 1)."""
+    matrix, shift, size = (np.vectorize(Fraction, otypes=[object])(np.asarray(v, dtype=float))
+                           for v in transform)
+    size = size.item()
+    poles = np.vectorize(Fraction, otypes=[object])(curve.poles)
+    local = (poles - shift) @ matrix / size
+    weights = [Fraction(w) for w in curve.weights]
+    homogeneous = [[x * w for x in row] + [w] for row, w in zip(local, weights)]
+    knots = [Fraction(t) for t in curve.knots]
+    p = curve.degree
+    out = np.empty((p + 1, 2, len(spans), len(homogeneous[0])))
+    for column, span in enumerate(spans):
+        a, b = Fraction(breaks[span]), Fraction(breaks[span + 1])
+        j = int(np.searchsorted(curve.knots, float(a), side="right")) - 1
+        bezier = _bezier_poles(knots, homogeneous, p, j, a, b)
+        ends = [_taylor_of_bezier(bezier), [[(-1) ** m * c for c in row] for m, row in
+                                            enumerate(_taylor_of_bezier(bezier[::-1]))]]
+        scale = max(abs(row[-1]) for row in ends[0])
+        start = [c / ends[0][0][-1] for c in ends[0][0][:-1]]    # r0 = X(a) / W(a)
+        for side, rows in enumerate(ends):
+            for m, row in enumerate(rows):
+                w = row[-1]
+                out[p - m, side, column] = [float((x - r * w) / scale)
+                                            for x, r in zip(row[:-1], start)] + [float(w / scale)]
+    return out, np.abs(out)
+
+
+def _bezier_poles(knots, poles, p, j, a, b):
+    """Bezier poles of the B-spline's piece on knot interval j, restricted to [a, b], exactly:
+    pole i is the blossom at (b^i, a^(p - i)), de Boor's recursion with argument b for the
+    first i levels (shared by all poles) and a for the rest."""
+    def level(d, m, x):
+        d = list(d)
+        for r in range(p, m - 1, -1):
+            lo, hi = knots[j - p + r], knots[j + 1 + r - m]
+            t = (x - lo) / (hi - lo)
+            d[r] = [(1 - t) * u + t * v for u, v in zip(d[r - 1], d[r])]
+        return d
+    prefix = [[list(poles[r]) for r in range(j - p, j + 1)]]
+    for m in range(1, p + 1):
+        prefix.append(level(prefix[-1], m, b))
+    bezier = []
+    for i, d in enumerate(prefix):
+        for m in range(i + 1, p + 1):
+            d = level(d, m, a)
+        bezier.append(d[p])
+    return bezier
+
+
+def _taylor_of_bezier(bezier):
+    """Taylor coefficients at tau = 0 of the Bezier curve with these poles: C(p, m) times the
+    m-th forward difference of the poles."""
+    p, rows, diff = len(bezier) - 1, [], [list(b) for b in bezier]
+    for m in range(p + 1):
+        rows.append([math.comb(p, m) * c for c in diff[0]])
+        diff = [[v - u for u, v in zip(diff[i], diff[i + 1])] for i in range(len(diff) - 1)]
+    return rows

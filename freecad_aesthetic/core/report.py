@@ -152,6 +152,17 @@ class CurvatureReport:
         fraction = (np.arange(count.sum()) - starts[piece]) / (count[piece] - 1)
         v = field.at_arc_length(first[piece] + (last - first)[piece] * fraction)
         v = np.clip(v, v0[piece], v1[piece])   # uniform in arc length, inside the piece
+        # A piece shorter than the arc-length table resolves (next to a near-cusp) gets its
+        # samples piled up at its ends: it is sampled uniformly in the parameter instead.
+        within = piece[1:] == piece[:-1]
+        piled = np.zeros(len(count), dtype=bool)
+        np.logical_or.at(piled, piece[1:][within], np.diff(v)[within] <= 0)
+        if piled.any():
+            resample = piled[piece]
+            lo = v0 + EXTREMUM_MARGIN * (v1 - v0) * trimmed[:-1]
+            hi = v1 - EXTREMUM_MARGIN * (v1 - v0) * trimmed[1:]
+            v[resample] = (lo[piece] + (hi - lo)[piece] * fraction)[resample]
+            first[piled], last[piled] = field.arc_length(lo[piled]), field.arc_length(hi[piled])
         varying = trends != 0
         alpha, x, y = lcg.alpha_and_lcg_points(field, v)
         alpha = np.where(varying[piece], alpha, np.nan)
