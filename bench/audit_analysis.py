@@ -18,7 +18,10 @@ extremum_missed / extremum_false, length, arc_length, nan.  Ambiguous cases (a j
 "surely" and "surely not" thresholds, a near-double extremum whose |kappa| varies less than
 NEAR_DOUBLE_RTOL) are not counted; a reported extremum whose exact one lies in the stretch
 around it where |kappa| stays within NEAR_DOUBLE_RTOL is counted apart (extremum_displaced:
-its value is right, its place beyond floating point).  Reports and always exits 0.
+its value is right, its place beyond floating point), and so are an inflection claimed where
+the exact |kappa| is below the zero floor on both sides (inflection_in_straight) and an
+extremum where the exact d|kappa|/du is below the flatness floor (extremum_in_flat): their
+signs are rounding noise of the exact curve itself.  Reports and always exits 0.
 """
 import argparse
 import collections
@@ -66,6 +69,8 @@ LENGTH_RTOL = 1e-10
 SAMPLES = 24               # per span, Chebyshev-like, ends 1e-6 of the span inside
 _x = 0.5 - 0.5 * np.cos(np.linspace(0, np.pi, SAMPLES))
 SAMPLE_X = 1e-6 + (1 - 2e-6) * _x
+# counted for the record, not as findings: the exact curve itself leaves them undecided
+NOTED = ("extremum_displaced", "extremum_in_flat", "inflection_in_straight")
 GAUSS = [np.polynomial.legendre.leggauss(n) for n in (24, 48)]
 
 
@@ -94,6 +99,9 @@ class Judge:
         # radius STRAIGHT_RADIUS times the edge's size (off its chord by 1e-9 of the size)
         self.kmax = max(np.nanmax(np.abs(self.kappa)), 1e-300)
         self.floor = max(KAPPA_FLOOR * self.kmax, 1 / (STRAIGHT_RADIUS * max(size, 1e-300)))
+        # |d kappa / du| below this changes |kappa| by less than KAPPA_FLOOR of its largest
+        # value over the whole edge: no sign to judge (an arc's rounding noise)
+        self.dfloor = KAPPA_FLOOR * self.kmax / (case["b"] - case["a"])
 
     def float_curvature(self, u):
         """(kappa, d|kappa|/du) by OCC's derivatives (signed kappa when planar)."""
@@ -165,6 +173,8 @@ def judge_curvature(j, out):
             exact = j.exact_kappa(u)
             if np.isfinite(reported[row, col]) and \
                     abs(reported[row, col] - exact) <= CURVATURE_RTOL * max(span_max, abs(exact)):
+                continue
+            if reported[row, col] == 0 and abs(exact) <= j.floor:   # straight, by the floor
                 continue
             out("curvature", f"u = {u:.17g}: reported {reported[row, col]:.12g}, exact "
                              f"{exact:.12g}, span max {span_max:.3g}")
@@ -241,6 +251,10 @@ def judge_inflections(j, out):
         if before * after < 0 and min(abs(before), abs(after)) > 1e-3 * floor:
             continue
         before, after = j.exact_kappa(max(r - d, lo)), j.exact_kappa(min(r + d, hi))
+        if max(abs(before), abs(after)) <= j.floor:
+            out("inflection_in_straight", f"u = {r:.17g}: exact kappa {before:.3g} / "
+                                          f"{after:.3g}, below the zero floor {j.floor:.1e}")
+            continue
         if not before * after < 0 and not _near(r, excused, d):
             out("inflection_false", f"u = {r:.17g}: exact kappa {before:.6g} / {after:.6g} "
                                     f"at +-{d:.1e}: no sign change")
@@ -275,6 +289,10 @@ def judge_extrema(j, out):
             if not (before * after < 0 and (before > 0) == (kind == "max")):
                 before, after = j.exact_dabs(r - d), j.exact_dabs(r + d)
         if not before * after < 0:
+            if max(abs(before), abs(after)) <= j.dfloor:
+                out("extremum_in_flat", f"{kind} at u = {r:.17g}: exact d|kappa|/du "
+                                        f"{before:.3g} / {after:.3g}, below {j.dfloor:.1e}")
+                continue
             if _turns_in_flat_stretch(j, r, kind):
                 out("extremum_displaced", f"{kind} at u = {r:.17g}: the exact one lies in the "
                                           f"stretch where |kappa| is within {NEAR_DOUBLE_RTOL:g}")
@@ -289,7 +307,7 @@ def judge_extrema(j, out):
                 or _near(knot, near, 1e-9 * width):
             continue
         left, right = j.exact_dabs(knot, "left"), j.exact_dabs(knot, "right")
-        scale = np.nanmax(np.abs(j.dkappa)) * 1e-8
+        scale = max(np.nanmax(np.abs(j.dkappa)) * 1e-8, j.dfloor)
         if left * right < 0 and min(abs(left), abs(right)) > scale:
             out("extremum_missed", f"kink at knot {knot:.17g}: d|kappa|/du {left:.3g} | "
                                    f"{right:.3g}, not reported")
@@ -435,11 +453,11 @@ def run(cases, deadline, label):
         if time.time() > deadline:
             break
         tried += 1
-        before, began = sum(counts.values()), time.time()
+        before, began = sum(v for k, v in counts.items() if k not in NOTED), time.time()
         audit(case, record)
         if time.time() - began > 10:
             print(f"  slow: {time.time() - began:.0f} s for {case['name']}", file=sys.stderr)
-        if sum(counts.values()) > before:
+        if sum(v for k, v in counts.items() if k not in NOTED) > before:
             counts["edges with a finding"] += 1
     return dict(label=label, edges=tried, seconds=round(time.time() - start, 1),
                 counts=dict(counts), examples=dict(examples))
@@ -449,7 +467,7 @@ def show(result):
     print(f"\n== {result['label']}: {result['edges']} edges in {result['seconds']} s")
     order = ("crash", "value_error", "plane", "curvature", "jump_missed", "jump_false",
              "inflection_missed", "inflection_false", "extremum_missed", "extremum_false",
-             "extremum_displaced", "length", "arc_length", "nan", "judge_error", "edges with a finding")
+             "length", "arc_length", "nan", "judge_error", *NOTED, "edges with a finding")
     for category in order:
         print(f"  {category:22s} {result['counts'].get(category, 0):6d}")
     for category in order:

@@ -111,7 +111,8 @@ class CurvatureField:
                                                           curve.weights, domain=curve.domain))
         self._taylor, self._taylor_bound = _span_local(taylor, rounding)
         self._feature_polynomials()
-        unresolved = np.unique(self._resolution(EXACT_ROUNDING_LIMIT, STRAIGHT_KAPPA)[1])
+        unresolved = np.union1d(self._resolution(EXACT_ROUNDING_LIMIT, STRAIGHT_KAPPA)[1],
+                                self._unsure_straight())
         if 0 < unresolved.size <= EXACT_SPANS_LIMIT:   # their digits, from exact arithmetic
             self._taylor[:, :, unresolved], self._taylor_bound[:, :, unresolved] = \
                 exact_span_taylor(curve, self.breaks, unresolved, (matrix, shift, self.size))
@@ -454,6 +455,17 @@ class CurvatureField:
         relative = np.where(np.isnan(error) | self.straight[index], 0.0, relative)
         bad = relative > limit
         return relative[bad], index[bad], tau[bad]
+
+    def _unsure_straight(self):
+        """The spans called straight (N within its rounding bound) whose kappa's rounding
+        bound exceeds STRAIGHT_KAPPA / size: the bound is too wide to tell a line from a
+        curved sliver (a span 1e-8 of a rational curve long)."""
+        spans = np.nonzero(self.straight)[0]
+        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
+        index, tau = np.repeat(spans, len(nodes)), np.tile(nodes, len(spans))
+        with np.errstate(invalid="ignore"):
+            unsure = ~(self._curvature_rounding(index, tau) * self.size <= STRAIGHT_KAPPA)
+        return np.unique(index[unsure])
 
     def _end_tangent(self, spans, tau):
         """Tangent direction at a span end, as the one-sided limit: where r' vanishes there
