@@ -91,3 +91,22 @@ def test_a_piece_shorter_than_the_arc_length_table_has_finite_lcg_fits(trj7):
         if piece.trend != "constant":
             assert all(np.isfinite(getattr(piece, f)) for f in fields), piece
             assert piece.s0 <= piece.lcg_s0 < piece.lcg_s1 <= piece.s1
+
+
+@pytest.mark.parametrize("number, knot", [(597, 83.661399392920501), (600, 10.993143311256199),
+                                          (717, 83.661399392920501), (720, 10.993143311256199)])
+def test_a_rational_sliver_span_is_not_called_straight(number, knot):
+    """Top.brep: degree-8 rational edges whose end span is 4e-8 long.  Its N vanished within
+    a rounding bound far above its value, so the span read as straight (kappa 0) and the
+    curvature jump at its knot (76.5 -> 9.3 on Edge597) went unreported."""
+    shape = Part.Shape()
+    shape.importBrep(os.path.join(CORPUS, "Top.brep"))
+    edge = shape.Edges[number - 1]
+    rep = fa.analyze(edge)
+    exact = from_part_curve(edge.Curve)
+    jumps = [d for d in rep.discontinuities if abs(d.u - knot) <= 1e-12 * abs(knot)]
+    assert len(jumps) == 1
+    for value, side in ((jumps[0].curvature_before, "left"), (jumps[0].curvature_after, "right")):
+        assert abs(value) == pytest.approx(abs(float(exact.curvature(knot, None, side))),
+                                           rel=1e-8)
+    assert_curvature_is_exact(edge)
