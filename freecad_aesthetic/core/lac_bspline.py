@@ -70,6 +70,12 @@ def bspline_of(segment, tolerance=None):
     normalised = dataclasses.replace(segment, data=_normalised(segment.data))
     results = [_refined(normalised, segment.data, wanted, parameter)
                for parameter in (ArcLength, TangentAngle)]
+    results = [r for r in results if r[1] is not None]
+    if not results:
+        raise InfeasibleHermite(
+            f"the curvature along this LAC segment of alpha = {segment.alpha:g} changes by a "
+            f"factor of e^{segment.log_ratio:.4g}, beyond what double precision holds; move "
+            "the end angles away from the region's bound or choose another alpha", "precision")
     degree, knots, poles, errors, monotone = min(
         results, key=lambda r: (not r[1][4], r[0] > 1.0, len(r[1][2])))[1]
     # A nearly circular arc (log_ratio below curvature / alpha tolerance) has an LCG slope that
@@ -114,6 +120,8 @@ def _refined(segment, world, wanted, parameter):
     best = None
     while True:
         degree, knots, poles = _construct(segment, spans, parameter)
+        if not (np.all(np.isfinite(knots)) and knots[-1] > knots[0]):
+            return math.inf, None    # this parameter overflows (arc length at e^700 curvature)
         poles = _to_world(poles, world)
         errors, monotone = _errors(segment, world, knots, poles, parameter)
         # errors fall as spans^-order: the factor by which spans must grow for each of them

@@ -86,11 +86,20 @@ ISSUE_CASES = [   # issue 9: a position error of 19.8 x chord returned; an OCC c
      (math.cos(0.9351415617116698), -math.sin(0.9351415617116698), 0), 0.1404),
     ((219.02655325056, -42.52472585882, -16.5), (-4.708488698250051, -0.0015481943500006423, 0),
      (203.22608764345, -42.49787576681, -16.5), (-1.9356893799999852, 0.2608103688999819, 0), 1.0),
+    # a curvature ratio of e^965 (arc-length knots overflowed): scipy's "Need at least two
+    # internal knots" leaked
+    ((0.0, 0.0, 0.0), (-2.6592770580300134e-06, 6.896994389636132e-07, 2.3261509049831695e-07),
+     (-2.65841346003327e-06, 7.073199386140989e-07, 1.8462380061061963e-07),
+     (-5.212359148300853e-07, 1.0771867254598286e-06, -2.483854151793821e-06), 1.0139645521913039),
 ]
 
 
 @pytest.mark.parametrize("case", ISSUE_CASES)
 def test_issue_cases_meet_tolerances_or_raise(case):
+    try:
+        fa.lac_hermite(*case)
+    except fa.InfeasibleHermite:   # a reason the user can act on, never a library's message
+        pass
     check(*case)
 
 
