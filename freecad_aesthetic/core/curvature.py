@@ -58,8 +58,8 @@ JUMP_ROUNDING_MARGIN = 1e2    # a jump at a knot must exceed this many times the
                               # bound of both one-sided kappas (`_curvature_rounding`)
 RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, with the ends
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
-EXACT_ROUNDING_LIMIT = 1e-9   # spans whose kappa may round by more (relative, down to
-                              # STRAIGHT_KAPPA / size) are redone in exact arithmetic ...
+EXACT_ROUNDING_LIMIT = 1e-9   # spans whose kappa may round by more (relative to the span's
+                              # largest) are redone in exact arithmetic ...
 EXACT_SPANS_LIMIT = 64        # ... if there are no more than this many
 KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
                               # added: 10..100 times the error seen) exceeds this is no answer
@@ -111,13 +111,14 @@ class CurvatureField:
                                                           curve.weights, domain=curve.domain))
         self._taylor, self._taylor_bound = _span_local(taylor, rounding)
         self._feature_polynomials()
-        unresolved = np.union1d(self._resolution(EXACT_ROUNDING_LIMIT, STRAIGHT_KAPPA)[1],
-                                self._unsure_straight())
+        rounding = self._rounding_at_nodes()
+        unresolved = self._unresolved_spans(rounding)
         if 0 < unresolved.size <= EXACT_SPANS_LIMIT:   # their digits, from exact arithmetic
             self._taylor[:, :, unresolved], self._taylor_bound[:, :, unresolved] = \
                 exact_span_taylor(curve, self.breaks, unresolved, (matrix, shift, self.size))
             self._feature_polynomials()
-        self._check_resolution()
+            rounding = self._rounding_at_nodes()
+        self._check_resolution(rounding)
         self.quadrature_cuts, self._cut_arc = self._arc_table()
         self.length = float(self._cut_arc[-1])
         self._inverse_arc = None   # the table at_arc_length builds on first use
@@ -420,17 +421,20 @@ class CurvatureField:
         error = np.where(np.isfinite(error), EPS * error / self.size, np.inf)
         return np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
 
-    def _check_resolution(self):
+    def _check_resolution(self, rounding):
         """Raises ValueError where floating point cannot give kappa to KAPPA_ROUNDING_LIMIT of
         max(|kappa|, 1 / size) (weights spanning many orders of magnitude, a speed near
         zero), at the ends and the inner Gauss nodes of every span: a number with no digits
         is no answer, and neither is a span read from overflowing products.  A straight span
         (kappa = 0 exactly) and a cusp (r' lost in rounding: its kappa is a limit, not a
-        value) are not asked."""
-        relative, spans, tau = self._resolution(KAPPA_ROUNDING_LIMIT)
-        if relative.size:
-            worst = int(np.argmax(relative))
-            u = self.to_parameter(spans[worst] + tau[worst])
+        value) are not asked.  rounding: `_rounding_at_nodes`."""
+        index, tau, kappa, error = rounding
+        with np.errstate(invalid="ignore", over="ignore"):
+            relative = np.where(np.isnan(error) | self.straight[index], 0.0,
+                                error / np.maximum(kappa, 1 / self.size))
+        worst = int(np.argmax(relative))
+        if relative[worst] > KAPPA_ROUNDING_LIMIT:
+            u = self.to_parameter(index[worst] + tau[worst])
             weights = self.curve.weights
             raise ValueError(
                 f"the curvature near u = {u:.10g} cannot be computed in floating point to "
@@ -439,32 +443,31 @@ class CurvatureField:
                    if self.rational else "")
                 + "rebuild the curve with moderate weights and no near-cusp")
 
-    def _resolution(self, limit, floor=1.0):
-        """(relative rounding, span, tau) where kappa's rounding bound (`_check_resolution`)
-        exceeds limit times max(|kappa|, floor / size)."""
+    def _rounding_at_nodes(self):
+        """(span, tau, |kappa|, its rounding bound) at the ends and inner Gauss nodes of every
+        span; the bound is inf where kappa or the speed is not finite, nan at a cusp."""
         nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
         tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
         index = np.repeat(np.arange(self.spans), len(nodes))
         with np.errstate(invalid="ignore", over="ignore"):
             kappa = np.abs(self._local_at(index, tau, order=2)[0])
             error = self._curvature_rounding(index, tau)
-            relative = error / np.maximum(kappa, floor / self.size)
-        # A straight span's kappa = 0 is exact (N vanishes), and a cusp's is no value.
-        speed = self._speed_at(index, tau)
-        relative = np.where(np.isfinite(kappa) & np.isfinite(speed), relative, np.inf)
-        relative = np.where(np.isnan(error) | self.straight[index], 0.0, relative)
-        bad = relative > limit
-        return relative[bad], index[bad], tau[bad]
+        finite = np.isfinite(kappa) & np.isfinite(self._speed_at(index, tau))
+        return index, tau, kappa, np.where(finite | np.isnan(error), error, np.inf)
 
-    def _unsure_straight(self):
-        """The spans called straight (N within its rounding bound) whose kappa's rounding
-        bound exceeds STRAIGHT_KAPPA / size: the bound is too wide to tell a line from a
-        curved sliver (a span 1e-8 of a rational curve long)."""
-        spans = np.nonzero(self.straight)[0]
-        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
-        index, tau = np.repeat(spans, len(nodes)), np.tile(nodes, len(spans))
-        with np.errstate(invalid="ignore"):
-            unsure = ~(self._curvature_rounding(index, tau) * self.size <= STRAIGHT_KAPPA)
+    def _unresolved_spans(self, rounding):
+        """The spans to redo in exact arithmetic: kappa's rounding bound over
+        EXACT_ROUNDING_LIMIT of the span's largest |kappa| (at the nodes; at least
+        STRAIGHT_KAPPA / size), or (a span called straight, N within its rounding bound) over
+        STRAIGHT_KAPPA / size itself: the bound is too wide to tell a line from a curved
+        sliver (a span 1e-8 of a rational curve long)."""
+        index, _, kappa, error = rounding
+        floor = STRAIGHT_KAPPA / self.size
+        span_kappa = np.full(self.spans, floor)
+        np.fmax.at(span_kappa, index, kappa)
+        with np.errstate(invalid="ignore", over="ignore"):
+            unsure = np.where(self.straight[index], error > floor,
+                              error > EXACT_ROUNDING_LIMIT * span_kappa[index])
         return np.unique(index[unsure])
 
     def _end_tangent(self, spans, tau):
