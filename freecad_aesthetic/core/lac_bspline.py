@@ -58,8 +58,9 @@ def bspline_of(segment, tolerance=None):
 
     InfeasibleHermite (reason 'precision') where no B-spline meets the tolerance, the end
     tangents to END_TANGENT_TOLERANCE and a monotone |kappa| (a curvature ratio near the bound
-    of the region; end poles too
-    close together for their coordinates' digits to hold the tangent).  ValueError for the
+    of the region; end poles too close together for their coordinates' digits to hold the
+    tangent); monotonicity is not asked of a segment whose whole curvature ratio is within
+    the curvature tolerance (a circular arc within the tolerance).  ValueError for the
     segment that ends at the inflection (alpha < 0 on the region's bound): its curvature is
     zero there, and a relative curvature error is not defined."""
     if segment.log_ratio == math.inf:
@@ -85,7 +86,9 @@ def bspline_of(segment, tolerance=None):
               if not errors[k] <= tolerance[k] and k not in waived]
     if not errors["tangent"] <= END_TANGENT_TOLERANCE:
         misses.append(f"end tangent off by {errors['tangent']:.2g} rad")
-    if not monotone:
+    # Within the curvature tolerance of a circular arc the trend is not asked (a curvature
+    # ratio of 1 + 1e-13 from nearly symmetric data is below what double precision shows).
+    if not monotone and segment.log_ratio > tolerance["curvature"]:
         misses.append("|kappa| not monotone")
     if misses or not np.all(np.isfinite(poles)):
         raise InfeasibleHermite(

@@ -61,3 +61,8 @@ def log_radius_deviation(curve, alpha, samples=33):
     monotone = bool(np.all(steps >= -1e-9 * np.ptp(log_rho)) or
                     np.all(steps <= 1e-9 * np.ptp(log_rho)))
     return float(np.max(np.abs(predicted - log_rho))), monotone
+
+
+def end_log_ratio(curve):
+    """|log(kappa at the end / kappa at the start)| by OCC."""
+    return abs(math.log(_radius(curve, curve.FirstParameter) / _radius(curve, curve.LastParameter)))

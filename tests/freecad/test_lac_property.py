@@ -9,7 +9,7 @@ import pytest
 
 import freecad_aesthetic as fa
 from freecad_aesthetic.core import lac
-from lac_checks import end_errors, log_radius_deviation, plane_error
+from lac_checks import end_errors, end_log_ratio, log_radius_deviation, plane_error
 
 SEED, CASES = 20240609, 300
 SPECIAL_ALPHAS = (0.0, 1.0, -1.0, 1e-9, -1e-9, 1 + 1e-9, 1 - 1e-9, -1 + 1e-9, 2.0, 5.0, -5.0)
@@ -64,7 +64,9 @@ def check(p0, t0, p1, t1, alpha):
     assert position <= 1e-12 and tangent <= 1e-12, (position, tangent)
     assert plane_error(seg.curve, p0, t0, p1, t1) <= 1e-9
     deviation, monotone = log_radius_deviation(seg.curve, alpha)
-    assert monotone and deviation <= 1e-4, deviation
+    # a trend is not asked of a circular arc within the curvature tolerance (1e-5)
+    assert monotone or end_log_ratio(seg.curve) <= 1e-5 and deviation <= 1e-5, deviation
+    assert deviation <= 1e-4, deviation
     return "segment"
 
 
