@@ -69,9 +69,22 @@ def bspline_of(segment, tolerance=None):
     tolerance = dict(DEFAULT_TOLERANCE, **(tolerance or {}))
     wanted = {k: MARGIN * v for k, v in tolerance.items()}
     normalised = dataclasses.replace(segment, data=_normalised(segment.data))
-    results = [_refined(normalised, segment.data, wanted, parameter)
-               for parameter in (ArcLength, TangentAngle)]
-    results = [r for r in results if r[1] is not None]
+    # A construction in each parameter at the fewest spans tried (the second only if the
+    # first misses: it cannot need fewer poles); only the one closer to the tolerance is
+    # refined, the other too only if that one fails.
+    spans = max(1, math.ceil(_measure(normalised, normalised.turn) / FIRST_STEP))
+    first = {}
+    for parameter in (ArcLength, TangentAngle):
+        first[parameter] = _attempt(normalised, segment.data, wanted, parameter, spans)
+        if first[parameter][0] == 1.0:
+            break
+    results = []
+    for parameter in sorted(first, key=lambda p: first[p][0]):
+        result = _refined(normalised, segment.data, wanted, parameter, spans, first[parameter])
+        if result[1] is not None:
+            results.append(result)
+            if result[0] == 1.0:
+                break
     if not results:
         raise InfeasibleHermite(
             f"the curvature along this LAC segment of alpha = {segment.alpha:g} changes by a "
@@ -116,32 +129,40 @@ def _to_world(poles, data):
     return world
 
 
-def _refined(segment, world, wanted, parameter):
-    """(excess, result): the first result within `wanted` with a monotone |kappa|, with
-    excess 1, or the best found.  segment: in its normalised frame; world: the data."""
-    spans = max(1, math.ceil(_measure(segment, segment.turn) / FIRST_STEP))
-    best = None
+def _attempt(segment, world, wanted, parameter, spans):
+    """(excess, result) of the construction with this many spans: excess, the factor by which
+    spans must grow to meet `wanted` (1 when met, doubled if |kappa| is not monotone; inf if
+    the parameter overflows), result (degree, knots, world poles, errors, monotone) or None.
+    segment: in its normalised frame; world: the data."""
+    degree, knots, poles = _construct(segment, spans, parameter)
+    if not (np.all(np.isfinite(knots)) and knots[-1] > knots[0]):
+        return math.inf, None    # this parameter overflows (arc length at e^700 curvature)
+    poles = _to_world(poles, world)
+    errors, monotone = _errors(segment, world, knots, poles, parameter)
+    # errors fall as spans^-order: the factor by which spans must grow for each of them
+    excess = max([(errors[k] / wanted[k]) ** (1 / CONVERGENCE_ORDER[k]) for k in wanted
+                  if not errors[k] <= wanted[k] and not math.isnan(errors[k])],
+                 default=1.0) * (1.0 if monotone else 2.0)
+    if parameter is ArcLength:   # normalised -> world arc length
+        knots = knots * world.chord
+    return excess, (degree, knots, poles, errors, monotone)
+
+
+def _refined(segment, world, wanted, parameter, spans, first):
+    """(excess, result): the first `_attempt` within `wanted` with a monotone |kappa|, from
+    `first` (that of `spans`) on, or the best found."""
+    best, attempt = None, first
     while True:
-        degree, knots, poles = _construct(segment, spans, parameter)
-        if not (np.all(np.isfinite(knots)) and knots[-1] > knots[0]):
-            return math.inf, None    # this parameter overflows (arc length at e^700 curvature)
-        poles = _to_world(poles, world)
-        errors, monotone = _errors(segment, world, knots, poles, parameter)
-        # errors fall as spans^-order: the factor by which spans must grow for each of them
-        excess = max([(errors[k] / wanted[k]) ** (1 / CONVERGENCE_ORDER[k]) for k in wanted
-                      if not errors[k] <= wanted[k] and not math.isnan(errors[k])],
-                     default=1.0) * (1.0 if monotone else 2.0)
-        if parameter is ArcLength:   # normalised -> world arc length
-            knots = knots * world.chord
-        result = (degree, knots, poles, errors, monotone)
-        if excess == 1.0:
-            return excess, result
+        excess, result = attempt
+        if excess == 1.0 or result is None:
+            return attempt
         if best is not None and excess > 0.9 * best[0]:
             return best   # no progress: rounding dominates (alpha of a nearly circular arc)
-        best = (excess, result)
+        best = attempt
         if spans == MAX_SPANS:
             return best
         spans = min(MAX_SPANS, math.ceil(spans * min(4.0, max(1.25, 1.1 * excess))))
+        attempt = _attempt(segment, world, wanted, parameter, spans)
 
 
 # -- the LAC ------------------------------------------------------------------------------------
