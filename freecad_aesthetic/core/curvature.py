@@ -385,14 +385,16 @@ class CurvatureField:
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
 
-    def _derivative_bounds(self, spans, tau):
+    def _derivative_bounds(self, spans, tau, r=None):
         """(|r|, |r'|, |r''|) (r about the span's start point) and first-order rounding
         bounds of r' and r'' in units of eps, from the coefficients' bounds (`_span_local`),
-        in spans at local positions tau (arrays, or one tau for all)."""
+        in spans at local positions tau (arrays, or one tau for all); r: `_derivatives` there,
+        if already at hand."""
         spans = np.asarray(spans)
         tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
         side = (tau > 0.5).astype(int)
-        size = [np.linalg.norm(d, axis=-1) for d in self._derivatives(spans, tau, 2)]
+        r = self._derivatives(spans, tau, 2) if r is None else r
+        size = [np.linalg.norm(d, axis=-1) for d in r]
         bound = _horner(self._taylor_bound[:, side, spans], np.abs(tau - side)[:, None], 2)
         w = np.abs(_horner(self._taylor[:, side, spans], (tau - side)[:, None], 0)[0][:, -1])
         x_bound = [np.sum(b[:, :-1], axis=-1) for b in bound]
@@ -407,19 +409,24 @@ class CurvatureField:
         size, r1_bound, _ = self._derivative_bounds(spans, tau)
         return size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound
 
-    def _curvature_rounding(self, spans, tau):
+    def _curvature_rounding(self, spans, tau, with_values=False):
         """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local
         positions tau: the errors of r' and r'' (`_derivative_bounds`) propagated through
         |r' x r''| / |r'|^3, to first order in eps (a bound of each rounding, not of their
         pile-up over a long computation); nan where r' is rounding noise, as kappa has no
-        value there."""
-        size, r1_bound, r2_bound = self._derivative_bounds(spans, tau)
+        value there.  with_values: (|kappa|, speed, bound), from the same derivatives."""
+        spans = np.asarray(spans)
+        tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
+        r = self._derivatives(spans, tau, 2)
+        size, r1_bound, r2_bound = self._derivative_bounds(spans, tau, r)
+        cross = _cross_values(r[1], r[2]) if self.planar else np.cross(r[1], r[2])
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            kappa = np.abs(self._local_at(np.asarray(spans), np.broadcast_to(
-                tau, np.shape(spans)), order=2)[0]) * self.size
+            magnitude = np.abs(cross) if self.planar else np.linalg.norm(cross, axis=-1)
+            kappa = np.where(self.straight[spans], 0.0, magnitude / size[1] ** 3)
             error = (r2_bound / size[1] ** 2 + 3 * kappa * r1_bound / size[1])
         error = np.where(np.isfinite(error), EPS * error / self.size, np.inf)
-        return np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
+        error = np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
+        return (kappa / self.size, size[1] * self.size, error) if with_values else error
 
     def _check_resolution(self, rounding):
         """Raises ValueError where floating point cannot give kappa to KAPPA_ROUNDING_LIMIT of
@@ -449,10 +456,8 @@ class CurvatureField:
         nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
         tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
         index = np.repeat(np.arange(self.spans), len(nodes))
-        with np.errstate(invalid="ignore", over="ignore"):
-            kappa = np.abs(self._local_at(index, tau, order=2)[0])
-            error = self._curvature_rounding(index, tau)
-        finite = np.isfinite(kappa) & np.isfinite(self._speed_at(index, tau))
+        kappa, speed, error = self._curvature_rounding(index, tau, with_values=True)
+        finite = np.isfinite(kappa) & np.isfinite(speed)
         return index, tau, kappa, np.where(finite | np.isnan(error), error, np.inf)
 
     def _unresolved_spans(self, rounding):
