@@ -64,6 +64,7 @@ TURN_SURE, TURN_NONE = 1e-6, 1e-10   # tangent turn (radians): surely a corner /
 KAPPA_FLOOR = 1e-9         # |kappa| below this times the curve's max counts as zero
 STRAIGHT_RADIUS = 1e8      # ... and so does a radius this many times the edge's size
 LOCATION_RTOL = 1e-7       # a reported root checked for a sign change within this of its span
+FLAT_RTOL = 1e-9           # |kappa| changing by less over a span: no trend (the product's rule)
 NEAR_DOUBLE_RTOL = 1e-8    # two extrema whose |kappa| agree this well: ambiguous
 LENGTH_RTOL = 1e-10
 SAMPLES = 24               # per span, Chebyshev-like, ends 1e-6 of the span inside
@@ -82,7 +83,15 @@ class Judge:
         self.case, self.rep, self.curve = case, rep, case["curve"]
         self.exact = exact_nurbs.from_part_curve(self.curve)
         self.normal = np.array(rep.normal) if rep.planar else None
-        self.breaks = self.exact.breaks(case["a"], case["b"])
+        # a range past the ends of a non-periodic curve by rounding (wigley: 2e-16) ends there:
+        # beyond it the exact model would extrapolate a span the curve does not have
+        self.a, self.b = case["a"], case["b"]
+        if not self.curve.isPeriodic() and hasattr(self.curve, "KnotSequence"):
+            slack = 1e-8 * (case["b"] - case["a"])
+            lo, hi = self.curve.FirstParameter, self.curve.LastParameter
+            self.a = lo if lo - slack <= self.a < lo else self.a
+            self.b = hi if hi < self.b <= hi + slack else self.b
+        self.breaks = self.exact.breaks(self.a, self.b)
         # a whole periodic curve: the exact model is unrolled over three periods from a
         period = self.curve.LastParameter - self.curve.FirstParameter
         self.closed = self.curve.isPeriodic() and \
@@ -207,7 +216,8 @@ def judge_jumps(j, out):
         left, right = j.exact_kappa(knot, "left"), j.exact_kappa(knot, "right")
         turn = float(j.exact.tangent_turn(knot))
         scale = max(abs(left), abs(right), j.floor)
-        jump = abs(left - right) / scale
+        # both sides below the zero floor: straight either side, no curvature to jump
+        jump = abs(left - right) / scale if max(abs(left), abs(right)) > j.floor else 0.0
         found = _near(knot, reported, 1e-9 * width)
         if jump > JUMP_RTOL or turn > TURN_SURE:
             j.true_jumps.append(knot)
@@ -308,7 +318,14 @@ def judge_extrema(j, out):
             continue
         left, right = j.exact_dabs(knot, "left"), j.exact_dabs(knot, "right")
         scale = max(np.nanmax(np.abs(j.dkappa)) * 1e-8, j.dfloor)
-        if left * right < 0 and min(abs(left), abs(right)) > scale:
+        i = j.breaks.index(knot)
+        widths = j.breaks[i] - j.breaks[i - 1], j.breaks[i + 1] - j.breaks[i]
+        change = max(abs(left) * widths[0], abs(right) * widths[1])
+        if left * right < 0 and (change <= FLAT_RTOL * abs(j.exact_kappa(knot))
+                                 or abs(j.exact_kappa(knot)) <= j.floor):
+            out("extremum_in_flat", f"kink at knot {knot:.17g}: |kappa| changes by "
+                                    f"{change:.2g} over the spans beside it")
+        elif left * right < 0 and min(abs(left), abs(right)) > scale:
             out("extremum_missed", f"kink at knot {knot:.17g}: d|kappa|/du {left:.3g} | "
                                    f"{right:.3g}, not reported")
 
@@ -361,7 +378,7 @@ def float_length(j, a, b):
 
 
 def judge_length(j, out):
-    a, b = j.case["a"], j.case["b"]
+    a, b = j.a, j.b
     length = j.rep.length
     coarse, fine = float_length(j, a, b)
     if not (abs(coarse - fine) <= 1e-12 * fine and abs(length - fine) <= LENGTH_RTOL * fine):
