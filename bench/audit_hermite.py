@@ -19,7 +19,9 @@ the T-cubic's closed form, LAC rho^alpha linear in OCC's arc length, poles in th
 the feasibility functions against the solvers.  Categories: crash (an exception that is not a
 ValueError), slow (a call over SLOW seconds), wrong (a returned curve failing a check),
 feasibility (lac_feasible or tcubic.feasible disagreeing with the solver), and the worst end
-errors of the returned segments.  Reports and always exits 0.
+errors of the returned segments beyond the data's own non-planarity (the angle its tangents
+leave the chord's plane by, through rounding: no planar curve meets more).  Reports and
+always exits 0.
 """
 import argparse
 import collections
@@ -50,6 +52,7 @@ for folder in (os.path.join(repo, "tests", "freecad"), os.path.join(repo, "tests
 import freecad_aesthetic as fa  # noqa: E402
 from freecad_aesthetic.core import tcubic  # noqa: E402
 from freecad_aesthetic.core.hermite import hermite_data  # noqa: E402
+import lac_checks  # noqa: E402
 import test_lac_property as lac_cases  # noqa: E402
 import test_tcubic_hostile as tcubic_cases  # noqa: E402
 from audit_curves import corpus_cases  # noqa: E402
@@ -80,7 +83,10 @@ class Tally:
             if spent > SLOW:
                 self.add("slow", f"{name}: {spent:.2f} s")
 
-    def ends(self, position, tangent, name):
+    def ends(self, position, tangent, name, data):
+        """The end errors of a returned curve; the tangent's allowance grows by the data's own
+        non-planarity (tangents off the chord's plane by rounding: no planar curve meets it)."""
+        tangent -= max(lac_checks.off_plane(*data))
         self.worst["position"] = max(self.worst["position"], position)
         self.worst["tangent"] = max(self.worst["tangent"], tangent)
         if not (position <= END_TOL and tangent <= END_TOL):
@@ -100,7 +106,7 @@ def tcubic_case(tally, name, data, a, c):
     except Exception as error:
         return tally.add("crash", f"{name}: {type(error).__name__}: {error}")
     tally.add("tcubic segment")
-    tally.ends(*tcubic_cases.end_errors(seg, *data), name)
+    tally.ends(*tcubic_cases.end_errors(seg, *data), name, data)
     try:
         tcubic_cases.assert_is_the_tcubic(seg, data[0], data[2])
     except AssertionError as error:
@@ -118,7 +124,7 @@ def lac_case(tally, name, p0, t0, p1, t1, alpha):
     tally.add(f"lac {outcome}")
     if outcome == "segment":
         seg = fa.lac_hermite(p0, t0, p1, t1, alpha)
-        tally.ends(*lac_cases.end_errors(seg.curve, p0, t0, p1, t1), name)
+        tally.ends(*lac_cases.end_errors(seg.curve, p0, t0, p1, t1), name, (p0, t0, p1, t1))
 
 
 def random_cases(deadline):

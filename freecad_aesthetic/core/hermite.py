@@ -13,6 +13,7 @@ signs mean an S-shaped arc.  The tangent intersection is
     p = sin(theta1) cos(theta0) / sin(theta0 + theta1),
     q = sin(theta0) sin(theta1) / sin(theta0 + theta1).
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -140,3 +141,10 @@ def hermite_data(p0, t0, p1, t1):
     theta0, theta1 = (0.0 if abs(t) <= ANGLE_TOLERANCE else float(t) for t in
                       (np.arctan2(t0 @ e2, t0 @ e1), -np.arctan2(t1 @ e2, t1 @ e1)))
     return HermiteData(p0, p1, t0, t1, normal, e1, e2, float(chord), theta0, theta1)
+
+
+def angle_between(u, v):
+    """Angle between two 3-vectors, accurate near 0 (atan2 of |u x v| and u.v; arccos loses
+    every digit below ~1e-8 rad)."""
+    u, v = np.asarray(u, dtype=float), np.asarray(v, dtype=float)
+    return math.atan2(float(np.linalg.norm(np.cross(u, v))), float(u @ v))

@@ -25,7 +25,7 @@ import math
 import numpy as np
 from scipy.interpolate import BSpline
 
-from .hermite import InfeasibleHermite
+from .hermite import InfeasibleHermite, angle_between
 from .lac import _expm1_ratio, _log1p_ratio
 
 DEGREE = 7
@@ -344,8 +344,8 @@ def _errors(segment, world, knots, poles, parameter):
     monotone = bool(np.all(trend == trend[0]) and trend[0] != 0) or segment.log_ratio == 0
     errors = {"position": float(position.max()),
               "curvature": float(np.max(np.abs(np.abs(kappa) - exact) / exact)),
-              "tangent": max(_angle(relative[1], world.t0),
-                             _angle(poles[-1] - poles[-2], world.t1))}
+              "tangent": max(angle_between(relative[1], world.t0),
+                             angle_between(poles[-1] - poles[-2], world.t1))}
     if segment.log_ratio == 0:
         errors["alpha"] = math.nan
     else:
@@ -354,7 +354,3 @@ def _errors(segment, world, knots, poles, parameter):
         errors["alpha"] = float(np.max(np.abs(alpha - segment.alpha)))
     return errors, monotone
 
-
-def _angle(a, b):
-    """Angle between two vectors by atan2 (arccos loses every digit below ~1e-8 rad)."""
-    return math.atan2(float(np.linalg.norm(np.cross(a, b))), float(a @ b))

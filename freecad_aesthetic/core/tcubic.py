@@ -70,7 +70,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
-from .hermite import InfeasibleHermite, hermite_data, triangle_angles, triangle_point
+from .hermite import (InfeasibleHermite, angle_between, hermite_data, triangle_angles,
+                      triangle_point)
 
 A_CRITICAL = math.sqrt(6) / 3     # eq. (7): below it, c = 0 has three extrema instead of one
 SAMPLES = 48                      # start-angle samples per monotone range in the solver
@@ -495,8 +496,8 @@ def _segment(data, a, c, r, phi0, tau, backward, exact=True):
     snapped = np.array([data.p0, data.p0 + lengths[0] * data.t0, data.p1 - lengths[1] * data.t1,
                         data.p1])
     if not (np.abs(snapped - poles).max() <= SNAP_TOLERANCE * data.chord
-            and _angle(snapped[1] - snapped[0], data.t0) <= END_ANGLE
-            and _angle(snapped[3] - snapped[2], data.t1) <= END_ANGLE):
+            and angle_between(snapped[1] - snapped[0], data.t0) <= END_ANGLE
+            and angle_between(snapped[3] - snapped[2], data.t1) <= END_ANGLE):
         return None     # (an inner pole too close to its end: rounding turns the tangent)
     u = np.array([0.0, 0.5, 1.0])
     t = t1 - u * h if backward else t0 + u * h
@@ -540,10 +541,6 @@ def _check_family(a, c, zero_stretch=False):
     if not np.isfinite(c):
         raise ValueError(f"the shear c must be a finite number, got {c!r}")
 
-
-def _angle(u, v):
-    """Angle between two 3-D vectors, accurate near 0 (atan2 of |cross| and dot)."""
-    return math.atan2(float(np.linalg.norm(np.cross(u, v))), float(np.dot(u, v)))
 
 
 def _check_solver_family(a, c):

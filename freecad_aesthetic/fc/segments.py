@@ -5,7 +5,7 @@ import Part
 
 from .. import arguments
 from ..core import lac, lac_bspline, tcubic
-from ..core.hermite import InfeasibleHermite
+from ..core.hermite import InfeasibleHermite, angle_between
 
 
 def bezier_bspline(poles):
@@ -73,7 +73,22 @@ class LACHermiteSegment:
         self.curve.buildFromPolesMultsKnots([FreeCAD.Vector(*map(float, p)) for p in poles],
                                             [int(m) for m in mults], [float(k) for k in distinct],
                                             False, degree)
+        self._check_end_tangents(segment.data)
         self.within_tolerance = True
+
+    def _check_end_tangents(self, data):
+        """InfeasibleHermite unless OCC's own first derivative at both ends is along the data's
+        tangents to END_TANGENT_TOLERANCE (its evaluation rounds the poles' differences anew:
+        far from the origin that can add 1e-12 rad to what the poles hold)."""
+        curve = self.curve
+        worst = max(angle_between(tuple(curve.getD1(u)[1]), t) for u, t in
+                    ((curve.FirstParameter, data.t0), (curve.LastParameter, data.t1)))
+        if not worst <= lac_bspline.END_TANGENT_TOLERANCE:
+            raise InfeasibleHermite(
+                f"as OCC evaluates the B-spline, its end tangents are off by {worst:.2g} rad "
+                f"(> {lac_bspline.END_TANGENT_TOLERANCE:g}, where OCC sees a corner): the "
+                "coordinates, large against the segment, leave too few digits for the first "
+                "poles' offsets; build it nearer the origin or with a larger chord", "precision")
 
     def __repr__(self):
         errors = ", ".join(f"{k} {v:.2g}" for k, v in self.errors.items())

@@ -66,3 +66,12 @@ def log_radius_deviation(curve, alpha, samples=33):
 def end_log_ratio(curve):
     """|log(kappa at the end / kappa at the start)| by OCC."""
     return abs(math.log(_radius(curve, curve.FirstParameter) / _radius(curve, curve.LastParameter)))
+
+
+def off_plane(p0, t0, p1, t1):
+    """Angle of each tangent out of the plane through the chord and the tangent further
+    from it (rad): what no planar segment can meet of slightly non-planar data."""
+    chord = np.subtract(p1, p0)
+    normal = max((np.cross(t, chord) for t in (t0, t1)), key=np.linalg.norm)
+    normal = normal / np.linalg.norm(normal)
+    return [math.asin(min(1.0, abs(float(np.dot(t, normal))) / np.linalg.norm(t))) for t in (t0, t1)]

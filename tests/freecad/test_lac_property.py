@@ -9,7 +9,7 @@ import pytest
 
 import freecad_aesthetic as fa
 from freecad_aesthetic.core import lac
-from lac_checks import end_errors, end_log_ratio, log_radius_deviation, plane_error
+from lac_checks import end_errors, end_log_ratio, log_radius_deviation, off_plane, plane_error
 
 SEED, CASES = 20240609, 300
 SPECIAL_ALPHAS = (0.0, 1.0, -1.0, 1e-9, -1e-9, 1 + 1e-9, 1 - 1e-9, -1 + 1e-9, 2.0, 5.0, -5.0)
@@ -61,11 +61,14 @@ def check(p0, t0, p1, t1, alpha):
     assert fa.lac_feasible(p0, t0, p1, t1, alpha)
     assert seg.within_tolerance
     position, tangent = end_errors(seg.curve, p0, t0, p1, t1)
-    assert position <= 1e-12 and tangent <= 1e-12, (position, tangent)
+    # data whose tangents leave the chord's plane by rounding: no planar curve meets that
+    assert position <= 1e-12 and tangent <= 1e-12 + max(off_plane(p0, t0, p1, t1)), \
+        (position, tangent)
     assert plane_error(seg.curve, p0, t0, p1, t1) <= 1e-9
     deviation, monotone = log_radius_deviation(seg.curve, alpha)
-    # a trend is not asked of a circular arc within the curvature tolerance (1e-5)
-    assert monotone or end_log_ratio(seg.curve) <= 1e-5 and deviation <= 1e-5, deviation
+    # a trend is not asked of a circular arc within the curvature tolerance (1e-5; the LCG
+    # line through OCC's end values can be off by the end errors too, so 2e-5 here)
+    assert monotone or end_log_ratio(seg.curve) <= 1e-5 and deviation <= 2e-5, deviation
     assert deviation <= 1e-4, deviation
     return "segment"
 
@@ -115,3 +118,28 @@ def test_nothing_depends_on_translation(alpha):
     far = fa.lac_hermite(tuple(shift), t0, tuple(shift + (10, 0, 0)), t1, alpha)
     assert check(tuple(shift), t0, tuple(shift + (10, 0, 0)), t1, alpha) == "segment"
     assert far.errors["curvature"] <= 1e-5 and near.errors["curvature"] <= 1e-5
+
+
+@pytest.mark.parametrize("number, alpha", [(276, -0.999999999), (337, -1.0)])
+def test_real_edge_ends_give_occ_exact_tangents_or_raise(number, alpha):
+    """Top.brep edge ends: their tangents leave the plane of the chord and the other tangent
+    by 2.5e-12 and 4.7e-12 rad (rounding in the file), so the planar segment meets them to
+    2.1e-12 and 2.4e-12 rad: to 1e-12 plus that, as OCC evaluates the returned curve, or
+    the call raises."""
+    import os
+    import Part
+    from helpers import CORPUS
+    shape = Part.Shape()
+    shape.importBrep(os.path.join(CORPUS, "Top.brep"))
+    edge = shape.Edges[number - 1]
+    a, b = edge.ParameterRange
+    data = tuple(tuple(v) for v in (edge.valueAt(a), edge.tangentAt(a), edge.valueAt(b),
+                                    edge.tangentAt(b)))
+    try:
+        seg = fa.lac_hermite(*data, alpha)
+    except fa.InfeasibleHermite as error:
+        assert error.reason == "precision" and "OCC" in str(error)
+        return
+    position, tangent = end_errors(seg.curve, *data)
+    assert position <= 1e-12 and tangent <= 1e-12 + max(off_plane(*data))
+    assert max(off_plane(*data)) > 1e-12     # the case is what it is said to be
