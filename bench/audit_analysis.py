@@ -216,10 +216,11 @@ def judge_jumps(j, out):
         left, right = j.exact_kappa(knot, "left"), j.exact_kappa(knot, "right")
         turn = float(j.exact.tangent_turn(knot))
         scale = max(abs(left), abs(right), j.floor)
-        # both sides below the zero floor: straight either side, no curvature to jump
-        jump = abs(left - right) / scale if max(abs(left), abs(right)) > j.floor else 0.0
+        jump = abs(left - right) / scale
         found = _near(knot, reported, 1e-9 * width)
-        if jump > JUMP_RTOL or turn > TURN_SURE:
+        if max(abs(left), abs(right)) <= j.floor and turn < TURN_NONE:
+            j.true_jumps.append(knot)   # straight by the floor either side: either answer
+        elif jump > JUMP_RTOL or turn > TURN_SURE:
             j.true_jumps.append(knot)
             if not found:
                 out("jump_missed", f"knot {knot:.17g}: kappa {left:.12g} -> {right:.12g}, "
@@ -320,7 +321,8 @@ def judge_extrema(j, out):
         scale = max(np.nanmax(np.abs(j.dkappa)) * 1e-8, j.dfloor)
         i = j.breaks.index(knot)
         widths = j.breaks[i] - j.breaks[i - 1], j.breaks[i + 1] - j.breaks[i]
-        change = max(abs(left) * widths[0], abs(right) * widths[1])
+        # (a span too short for |kappa| to change on, like a trim's first 1e-9: no kink shows)
+        change = min(abs(left) * widths[0], abs(right) * widths[1])
         if left * right < 0 and (change <= FLAT_RTOL * abs(j.exact_kappa(knot))
                                  or abs(j.exact_kappa(knot)) <= j.floor):
             out("extremum_in_flat", f"kink at knot {knot:.17g}: |kappa| changes by "
