@@ -73,6 +73,12 @@ def bspline_of(segment, tolerance=None):
     # first misses: it cannot need fewer poles); only the one closer to the tolerance is
     # refined, the other too only if that one fails.
     spans = max(1, math.ceil(_measure(normalised, normalised.turn) / FIRST_STEP))
+    if spans > MAX_SPANS:   # (a curvature ratio of e^5000 asked for 2500 spans and 2 s)
+        raise InfeasibleHermite(
+            f"the curvature along this LAC segment of alpha = {segment.alpha:g} changes by a "
+            f"factor of e^{segment.log_ratio:.4g}: more than the {MAX_SPANS} spans a B-spline "
+            "is given would be needed; move the end angles away from the region's bound or "
+            "choose another alpha", "precision")
     first = {}
     for parameter in (ArcLength, TangentAngle):
         first[parameter] = _attempt(normalised, segment.data, wanted, parameter, spans)
