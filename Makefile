@@ -51,3 +51,4 @@ screenshots: test-gui
 bench: install
 	$(PYTHON) bench/bench_analyze.py
 	$(PYTHON) bench/bench_comb.py
+	$(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
