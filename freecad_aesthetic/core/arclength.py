@@ -95,15 +95,17 @@ def _noise(speed_at, lo, width, speed):
     return np.max(np.abs(moved - speed), axis=1)
 
 
-def arc_table(speed_at, spans):
+def arc_table(speed_at, spans, whole_spans=None):
     """(cuts, arc length at each cut, speeds at the Kronrod nodes of each interval): span
     space [0, spans] cut into resolved intervals.  speed_at(i, tau): the speed in spans i at
-    local tau (broadcast)."""
+    local tau (broadcast); whole_spans: its values at the Kronrod nodes of every span, if the
+    caller has a faster way to them."""
     lo, width = np.arange(spans, dtype=float), np.ones(spans)
     done_lo, done_arc, done_speed = [], [], []
     share = None
     for level in range(ARC_MAX_LEVELS + 1):
-        speed = node_speeds(speed_at, lo, width)
+        speed = (whole_spans if level == 0 and whole_spans is not None
+                 else node_speeds(speed_at, lo, width))
         arc = speed @ kronrod_w * width
         gap = np.abs(arc - speed @ _embedded_gauss_w * width)
         if share is None:

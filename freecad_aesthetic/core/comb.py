@@ -20,11 +20,13 @@ in stretches broken at those jumps and along straight spans.
 
 All positions are span-space positions v of a `CurvatureField`.
 """
+import functools
+
 import numpy as np
 from scipy.interpolate import BSpline, make_interp_spline
 
 from .colours import aesthetic_colours
-from .lcg import pointwise_alpha
+from .lcg import alpha_from_log_derivatives
 
 MODES = ("curvature", "radius", "logarithmic")
 COLOURINGS = ("none", "alpha", "trend")
@@ -36,6 +38,7 @@ REFINE_RTOL = 0.05       # a height this far (per tallest tooth) off its neighbo
 REFINE_LEVELS = 3        # gets samples halfway to them, at most this many times over
 SPAN_END = 1e-9          # a span's last sample stands this far before the knot: v = i + 1 is
                          # the next span's start
+ENVELOPE_STEPS = 2       # polyline points per interval between tips when the envelope is drawn
 TREND_ALPHA = -np.inf    # 'trend' colouring: the scheme's tones at the hue of this alpha (blue)
 
 
@@ -142,24 +145,63 @@ class CombCurve:
         """[(s, tips)] of every stretch with two samples or more and a tooth longer than
         min_length (elsewhere the envelope lies on the curve)."""
         tips = self.tips(scale, flip)
+        return [(s, tips[members]) for members, s in
+                (self._stretch_members[k] for k in self._tall_stretches(scale, min_length))]
+
+    def envelope_splines(self, scale, flip=False, min_length=0.0):
+        """[(samples, s, `envelope_spline` of the tips)] of the same stretches as `envelopes`
+        (samples: the indices of the stretch's samples): the tips are linear in the scale,
+        and so are their interpolating splines' poles, which are fitted once
+        (`_envelope_parts`) and combined here."""
+        factor = -scale if flip else scale
+        result = []
+        for k in self._tall_stretches(scale, min_length):
+            members, s = self._stretch_members[k]
+            base, offset = self._envelope_parts[k]
+            result.append((np.flatnonzero(members), s,
+                           (*base[:3], base[3] + factor * offset[3])))
+        return result
+
+    def _tall_stretches(self, scale, min_length):
+        """Indices (into `_stretch_members`) of the stretches with a tooth longer than
+        min_length at this scale."""
         tall = np.nan_to_num(self.heights) * abs(scale) > min_length
+        return [k for k, (members, _) in enumerate(self._stretch_members) if tall[members].any()]
+
+    @functools.cached_property
+    def _stretch_members(self):
+        """[(members mask, s)] of every stretch of two samples or more."""
         result = []
         for index in range(int(self.stretch.max(initial=-1)) + 1):
             members = self.stretch == index
-            if members.sum() >= 2 and tall[members].any():
-                result.append((self.s[members], tips[members]))
+            if members.sum() >= 2:
+                result.append((members, self.s[members]))
         return result
 
-    # -- colouring data ----------------------------------------------------------------------
+    @functools.cached_property
+    def _envelope_parts(self):
+        """Per stretch (`_stretch_members`): the `envelope_spline` of its points and that of
+        its tooth offsets at scale 1 (same knots)."""
+        offsets = np.nan_to_num(self.heights)[:, None] * self.normals
+        return [(envelope_spline(s, self.points[members]), envelope_spline(s, offsets[members]))
+                for members, s in self._stretch_members]
+
+    # -- colouring data (computed once: they do not depend on the scale) ---------------------
     def alpha(self):
         """Pointwise LCG slope at the samples (nan where undefined)."""
-        return pointwise_alpha(self.field, self.v)
+        return self._colouring[0]
 
     def trend(self):
         """+1 / -1 where |kappa| increases / decreases along the curve, 0 where constant."""
-        g = self.field.log_derivatives(self.v)[0]
+        return self._colouring[1]
+
+    @functools.cached_property
+    def _colouring(self):
+        """(alpha, trend) at the samples, from one evaluation of the log derivatives."""
+        g, g1, h = self.field.log_derivatives(self.v)
         span = np.clip(np.floor(self.v).astype(int), 0, self.field.spans - 1)
-        return np.where(self.field.constant[span] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
+        trend = np.where(self.field.constant[span] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
+        return alpha_from_log_derivatives(self.field, self.v, g, g1, h), trend
 
     def markers(self):
         """(points (n, 3), kinds) of the curvature extrema ('max', 'min' of |kappa|) and the
@@ -173,16 +215,19 @@ class CombCurve:
 def comb_size(curves):
     """Size of a comb on these NurbsCurves: the diagonal of their bounding box in its principal
     axes (so that a rigid motion of the curves moves their comb without rescaling it), from
-    SIZE_SAMPLES points per knot span."""
-    points = []
-    for curve in curves:
-        breaks = curve.breaks()
-        u = breaks[:-1, None] + np.diff(breaks)[:, None] * np.linspace(0, 1, SIZE_SAMPLES)
-        points.append(_as_3d(curve.point(u.ravel())))
-    return _principal_diagonal(np.concatenate(points))
+    SIZE_SAMPLES points per knot span (`size_points`)."""
+    return principal_diagonal(np.concatenate([size_points(curve) for curve in curves]))
 
 
-def _principal_diagonal(points):
+def size_points(curve):
+    """The points of a NurbsCurve that `comb_size` measures."""
+    breaks = curve.breaks()
+    u = breaks[:-1, None] + np.diff(breaks)[:, None] * np.linspace(0, 1, SIZE_SAMPLES)
+    return _as_3d(curve.point(u.ravel()))
+
+
+def principal_diagonal(points):
+    """The diagonal of the points' bounding box in their principal axes."""
     centred = points - points.mean(axis=0)
     axes = np.linalg.svd(centred, full_matrices=False)[2]
     return float(np.linalg.norm(np.ptp(centred @ axes.T, axis=0)))
@@ -202,6 +247,18 @@ def envelope_spline(s, tips):
     spline = make_interp_spline(s, tips, k=degree)
     knots, mults = np.unique(spline.t, return_counts=True)
     return degree, knots, mults, spline.c
+
+
+def envelope_polyline(spline, s, per_interval=ENVELOPE_STEPS):
+    """(points, nearest): an `envelope_spline` through tips at arc lengths s sampled
+    per_interval times between each two, a polyline on the spline for drawing, and for each
+    of its points the index of the tip nearest to it along the curve."""
+    degree, knots, mults, poles = spline
+    step = np.arange(per_interval)
+    at = np.append((s[:-1, None] + np.diff(s)[:, None] * step / per_interval).ravel(), s[-1])
+    nearest = np.append((np.arange(len(s) - 1)[:, None] + (2 * step >= per_interval)).ravel(),
+                        len(s) - 1)
+    return BSpline(np.repeat(knots, mults), poles, degree)(at), nearest
 
 
 def tooth_colours(alpha, trend, colouring):

@@ -27,13 +27,15 @@ Points are addressed in "span space" v = i + tau; `to_span_space` maps edge para
 Arc length is adaptive Gauss-Kronrod on the speed (`arclength`); `at_arc_length` inverts it in
 bulk for placing samples.
 """
+import functools
 import math
 
 import numpy as np
 
 from . import arclength
 from . import bernstein as bz
-from .nurbs import NurbsCurve, exact_span_taylor, plane_basis, plane_normal, span_polynomials
+from .nurbs import (DegenerateCurve, NurbsCurve, exact_span_taylor, plane_basis, plane_normal,
+                    span_polynomials)
 
 EPS = np.finfo(float).eps
 PARAMETER_SLACK = 1e-8        # of the range: a parameter this far past an end is that end
@@ -84,7 +86,7 @@ class CurvatureField:
         poles = curve.poles
         self.size = float(np.linalg.norm(np.ptp(poles, axis=0)))
         if self.size == 0:
-            raise ValueError("degenerate curve: all its poles coincide")
+            raise DegenerateCurve("degenerate curve: all its poles coincide")
         matrix = np.eye(poles.shape[1])    # local = (pole - shift) @ matrix / size
         if poles.shape[1] == 2:
             self.normal = np.array([0.0, 0.0, 1.0])
@@ -173,15 +175,18 @@ class CurvatureField:
         turns sharply (a hairpin), which the values, computed from r's derivatives, show."""
         flat = candidates.copy()
         spans = np.nonzero(candidates)[0]
-        tau = np.broadcast_to(np.linspace(0, 1, CHECKPOINTS), (len(spans), CHECKPOINTS))
-        kappa = np.abs(self._local_at(np.broadcast_to(spans[:, None], tau.shape), tau,
-                                      order=2)[0])
-        flat[spans] = np.ptp(kappa, axis=1) <= CONSTANT_RTOL * kappa.max(axis=1, initial=0)
+        grid = (spans, _CHECKPOINT_NODES)
+        kappa = np.abs(self._local_at(*_grid_points(*grid), order=2, grid=grid)[0])
+        kappa = kappa.reshape(CHECKPOINTS, len(spans))
+        flat[spans] = np.ptp(kappa, axis=0) <= CONSTANT_RTOL * kappa.max(axis=0, initial=0)
         return flat
 
     def _arc_table(self):
         """(quadrature cuts, arc length at each cut): `arclength.arc_table` on the speed."""
-        cuts, cut_arc, self._node_speed = arclength.arc_table(self._speed_at, self.spans)
+        grid = (np.arange(self.spans), arclength.kronrod_x)
+        whole_spans = self._speed_at(*_grid_points(*grid), grid=grid).reshape(-1, self.spans).T
+        cuts, cut_arc, self._node_speed = arclength.arc_table(self._speed_at, self.spans,
+                                                              whole_spans)
         return cuts, cut_arc
 
     def at_arc_length(self, s):
@@ -220,10 +225,11 @@ class CurvatureField:
         i = np.where(np.isfinite(i), i, 0).astype(int)
         return i, v - i
 
-    def _derivatives(self, i, tau, order):
-        """[r, r', ..., r^(order)] (d/dtau, normalised units) in spans i at local tau."""
-        side = (tau > 0.5).astype(int)      # each half of a span from its own end
-        h = _horner(self._taylor[:, side, i], (tau - side)[..., None], order)
+    def _derivatives(self, i, tau, order, grid=None):
+        """[r, r', ..., r^(order)] (d/dtau, normalised units) in spans i at local tau.
+        grid: (spans, nodes) when i, tau are `_grid_points(spans, nodes)`: the same values
+        from one matrix product per derivative (`_at_nodes`) instead of point by point."""
+        h = _evaluate(self._taylor, i, tau, order, grid)
         if not self.rational:
             return [p[..., :-1] for p in h]
         w = [p[..., -1:] for p in h]
@@ -233,10 +239,10 @@ class CurvatureField:
             r.append((h[k][..., :-1] - rest) / w[0])
         return r
 
-    def _local_at(self, i, tau, order=4):
+    def _local_at(self, i, tau, order=4, grid=None):
         """(kappa, g, g', h, ds/dtau): g = d log|kappa| / dtau and h = d log(ds/dtau) / dtau,
         from r' .. r'''' (order 2 gives kappa and speed only, with g, g', h None)."""
-        r = self._derivatives(i, tau, order)
+        r = self._derivatives(i, tau, order, grid)   # grid: as for _derivatives
         q = _dot_values(r[1], r[1])
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             if self.planar:
@@ -267,10 +273,11 @@ class CurvatureField:
             h = q1 / (2 * q)
         return kappa, g, g1, h, speed
 
-    def _speed_at(self, i, tau):
-        """Speed in spans i (broadcast against tau) at local positions tau."""
+    def _speed_at(self, i, tau, grid=None):
+        """Speed in spans i (broadcast against tau) at local positions tau; grid: as for
+        `_derivatives`."""
         i, tau = np.broadcast_arrays(i, tau)
-        r1 = self._derivatives(i, tau, 1)[1]
+        r1 = self._derivatives(i, tau, 1, grid)[1]
         return np.sqrt(_dot_values(r1, r1)) * self.size
 
     def curvature(self, v):
@@ -320,9 +327,11 @@ class CurvatureField:
         r = self._derivatives(i, tau, 3)
         return _cross_values(r[1], r[2]) / _cross_values(r[1], r[3])
 
-    def knot_jumps(self):
-        """For each interior knot: (kappa before, kappa after, tangent turn in radians)."""
-        return self._jumps(np.arange(self.spans - 1), np.arange(1, self.spans))
+    def knot_jumps(self, knots=None):
+        """(kappa before, kappa after, tangent turn in radians) at interior knots: all of them,
+        or those of the given indices (0 for the knot between spans 0 and 1)."""
+        knots = np.arange(self.spans - 1) if knots is None else np.asarray(knots, dtype=int)
+        return self._jumps(knots, knots + 1)
 
     def seam(self, boundaries, trends):
         """What a closed curve does at its seam, checked like an interior knot: (kind, kappa
@@ -377,48 +386,50 @@ class CurvatureField:
     def _jumps(self, left, right):
         """(kappa at the end of spans left, at the start of spans right, tangent turn)."""
         left, right = np.asarray(left), np.asarray(right)
-        before = self._local_at(left, np.ones(len(left)), order=2)[0]
-        after = self._local_at(right, np.zeros(len(right)), order=2)[0]
+        before = self._local_at(*_grid_points(left, _END), order=2, grid=(left, _END))[0]
+        after = self._local_at(*_grid_points(right, _START), order=2, grid=(right, _START))[0]
         ta, tb = self._end_tangent(left, 1.0), self._end_tangent(right, 0.0)
         sine = (np.abs(_cross_values(ta, tb)) if self.planar
                 else np.linalg.norm(np.cross(ta, tb), axis=-1))
         turn = np.arctan2(sine, np.sum(ta * tb, axis=-1))   # arccos loses 1e-8 rad near 0
         return before, after, turn
 
-    def _derivative_bounds(self, spans, tau, r=None):
+    def _derivative_bounds(self, spans, tau, r=None, grid=None):
         """(|r|, |r'|, |r''|) (r about the span's start point) and first-order rounding
         bounds of r' and r'' in units of eps, from the coefficients' bounds (`_span_local`),
         in spans at local positions tau (arrays, or one tau for all); r: `_derivatives` there,
-        if already at hand."""
+        if already at hand; grid: as for `_derivatives`."""
         spans = np.asarray(spans)
         tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
-        side = (tau > 0.5).astype(int)
-        r = self._derivatives(spans, tau, 2) if r is None else r
+        r = self._derivatives(spans, tau, 2, grid) if r is None else r
         size = [np.linalg.norm(d, axis=-1) for d in r]
-        bound = _horner(self._taylor_bound[:, side, spans], np.abs(tau - side)[:, None], 2)
-        w = np.abs(_horner(self._taylor[:, side, spans], (tau - side)[:, None], 0)[0][:, -1])
+        bound = _evaluate(self._taylor_bound, spans, tau, 2, grid, magnitudes=True)
+        w = np.abs(_evaluate(self._taylor, spans, tau, 0, grid)[0][:, -1])
         x_bound = [np.sum(b[:, :-1], axis=-1) for b in bound]
         w_bound = [b[:, -1] for b in bound]
         r1_bound = (x_bound[1] + w_bound[1] * size[0]) / w
         r2_bound = (x_bound[2] + 2 * w_bound[1] * size[1] + w_bound[2] * size[0]) / w
         return size, r1_bound, r2_bound
 
-    def _speed_is_noise(self, spans, tau):
-        """Whether r' is lost in its rounding (a cusp, a span shrunk to a point): only there
-        is the tangent a limit rather than r' itself, however small r' is."""
-        size, r1_bound, _ = self._derivative_bounds(spans, tau)
+    def _speed_is_noise(self, spans, end):
+        """Whether r' at the start (end 0) or the end (end 1) of spans is lost in its rounding
+        (a cusp, a span shrunk to a point): only there is the tangent a limit rather than r'
+        itself, however small r' is."""
+        grid = (np.asarray(spans), _START if end == 0 else _END)
+        size, r1_bound, _ = self._derivative_bounds(*_grid_points(*grid), grid=grid)
         return size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound
 
-    def _curvature_rounding(self, spans, tau, with_values=False):
+    def _curvature_rounding(self, spans, tau, with_values=False, grid=None):
         """A bound of the rounding error of kappa (`_local_at`'s value) in spans at local
         positions tau: the errors of r' and r'' (`_derivative_bounds`) propagated through
         |r' x r''| / |r'|^3, to first order in eps (a bound of each rounding, not of their
         pile-up over a long computation); nan where r' is rounding noise, as kappa has no
-        value there.  with_values: (|kappa|, speed, bound), from the same derivatives."""
+        value there.  with_values: (|kappa|, speed, bound), from the same derivatives; grid:
+        as for `_derivatives`."""
         spans = np.asarray(spans)
         tau = np.broadcast_to(np.asarray(tau, dtype=float), spans.shape)
-        r = self._derivatives(spans, tau, 2)
-        size, r1_bound, r2_bound = self._derivative_bounds(spans, tau, r)
+        r = self._derivatives(spans, tau, 2, grid)
+        size, r1_bound, r2_bound = self._derivative_bounds(spans, tau, r, grid)
         cross = _cross_values(r[1], r[2]) if self.planar else np.cross(r[1], r[2])
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             magnitude = np.abs(cross) if self.planar else np.linalg.norm(cross, axis=-1)
@@ -453,10 +464,9 @@ class CurvatureField:
     def _rounding_at_nodes(self):
         """(span, tau, |kappa|, its rounding bound) at the ends and inner Gauss nodes of every
         span; the bound is inf where kappa or the speed is not finite, nan at a cusp."""
-        nodes = np.concatenate([[0.0], RESOLUTION_NODES, [1.0]])
-        tau = np.broadcast_to(nodes, (self.spans, len(nodes))).ravel()
-        index = np.repeat(np.arange(self.spans), len(nodes))
-        kappa, speed, error = self._curvature_rounding(index, tau, with_values=True)
+        grid = (np.arange(self.spans), np.concatenate([[0.0], RESOLUTION_NODES, [1.0]]))
+        index, tau = _grid_points(*grid)
+        kappa, speed, error = self._curvature_rounding(index, tau, with_values=True, grid=grid)
         finite = np.isfinite(kappa) & np.isfinite(speed)
         return index, tau, kappa, np.where(finite | np.isnan(error), error, np.inf)
 
@@ -480,7 +490,8 @@ class CurvatureField:
         (lost in its rounding: coincident poles) it is the first derivative that does not
         vanish (r'' to STALL_RTOL of the first three), with the sign of
         r'(tau) ~ r^(k) (tau - end)^(k - 1) on that side."""
-        r = self._derivatives(spans, np.full(len(spans), tau), 3)[1:]
+        grid = (np.asarray(spans), _END if tau == 1.0 else _START)
+        r = self._derivatives(*_grid_points(*grid), 3, grid)[1:]
         size = sum(np.linalg.norm(d, axis=-1) for d in r)
         sign = -1 if tau == 1.0 else 1
         stalled = self._speed_is_noise(spans, tau)
@@ -558,6 +569,50 @@ def _unit(vector):
     if vector.shape != (3,) or not np.isfinite(norm) or norm == 0:
         raise ValueError("normal must be a finite, non-zero 3-vector")
     return vector / norm
+
+
+_START, _END = np.array([0.0]), np.array([1.0])
+_CHECKPOINT_NODES = np.linspace(0, 1, CHECKPOINTS)
+
+
+def _grid_points(spans, nodes):
+    """(span, tau) of every span at every node, node by node (reshape to (nodes, spans))."""
+    return np.tile(spans, len(nodes)), np.repeat(nodes, len(spans))
+
+
+def _evaluate(coefficients, i, tau, order, grid=None, magnitudes=False):
+    """[p, p', ..., p^(order)] of the span polynomials (`span_polynomials`' layout: each half
+    of a span from its own end) in spans i at local tau, by Horner's scheme; or, with grid =
+    (spans, nodes) of which i, tau are the points, by one matrix product per derivative
+    (`_node_matrices`).  magnitudes: coefficients are bounds, and so are the results (|tau|)."""
+    if grid is None:
+        side = (tau > 0.5).astype(int)
+        t = tau - side
+        return _horner(coefficients[:, side, i], (np.abs(t) if magnitudes else t)[..., None],
+                       order)
+    spans, nodes = grid
+    matrices, side = _node_matrices(tuple(nodes.tolist()), coefficients.shape[0], order,
+                                    magnitudes)
+    both = np.tensordot(matrices, coefficients[:, :, spans], axes=(2, 0))
+    values = both[:, np.arange(len(nodes)), side]           # (order + 1, node, span, dim)
+    return list(values.reshape(order + 1, len(i), coefficients.shape[-1]))
+
+
+@functools.lru_cache(maxsize=64)
+def _node_matrices(nodes, terms, order, magnitudes):
+    """(M, side): M[m] @ (a span's coefficients on each node's side, PPoly order) is the m-th
+    derivative at the nodes; side 1 for the nodes past the middle, taken from the span's end."""
+    nodes = np.array(nodes)
+    side = (nodes > 0.5).astype(int)
+    t = nodes - side
+    t = np.abs(t) if magnitudes else t
+    power = np.arange(terms)[::-1]
+    matrices = np.zeros((order + 1, len(nodes), terms))
+    for m in range(order + 1):
+        falling = np.array([math.perm(int(p), m) for p in power], dtype=float)
+        matrices[m] = np.where(power >= m, falling * t[:, None] ** np.maximum(power - m, 0),
+                               0.0)
+    return matrices, side
 
 
 def _horner(c, tau, derivatives):

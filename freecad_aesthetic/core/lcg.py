@@ -20,7 +20,8 @@ ENERGY_RULE = gauss_rule(16)      # per quadrature interval, on which the speed 
 DEVIATION_RULE = gauss_rule(8)    # a relative residual norm needs no more per span
 
 
-def _alpha(field, v, g, g1, h):
+def alpha_from_log_derivatives(field, v, g, g1, h):
+    """Pointwise alpha at v from the field's log derivatives there (`log_derivatives`)."""
     span = np.clip(np.floor(np.asarray(v)).astype(int), 0, field.spans - 1)
     with np.errstate(divide="ignore", invalid="ignore"):
         alpha = (g1 - g * h) / g ** 2
@@ -34,7 +35,7 @@ def _lcg(kappa, g, speed):
 
 def pointwise_alpha(field, v):
     """LCG slope at v; nan where undefined (curvature extrema, constant or zero curvature)."""
-    return _alpha(field, v, *field.log_derivatives(v))
+    return alpha_from_log_derivatives(field, v, *field.log_derivatives(v))
 
 
 def lcg_points(field, v):
@@ -46,7 +47,7 @@ def lcg_points(field, v):
 def alpha_and_lcg_points(field, v):
     """(pointwise alpha, log rho, log(rho |ds/drho|)) at v from one evaluation."""
     kappa, g, g1, h, speed = field.local(v)
-    return (_alpha(field, v, g, g1, h), *_lcg(kappa, g, speed))
+    return (alpha_from_log_derivatives(field, v, g, g1, h), *_lcg(kappa, g, speed))
 
 
 def fit_lines(x, y, starts):

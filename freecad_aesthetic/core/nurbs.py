@@ -11,6 +11,10 @@ import numpy as np
 from scipy.interpolate import BSpline
 
 
+class DegenerateCurve(ValueError):
+    """The curve is a point: its poles coincide, or its range has no length."""
+
+
 class NurbsCurve:
     """A (possibly rational) B-spline curve in 2-D or 3-D.
 
@@ -138,7 +142,7 @@ def plane_normal(points, rtol=1e-9):
     # n x n left factor of a full SVD of n points.
     _, sigma, vt = np.linalg.svd(np.linalg.qr(centred, mode="r"), full_matrices=True)
     if sigma[0] == 0:
-        raise ValueError("degenerate curve: all its poles coincide")
+        raise DegenerateCurve("degenerate curve: all its poles coincide")
     if len(sigma) > 2 and sigma[2] > rtol * sigma[0]:
         return None
     return oriented(vt[2])

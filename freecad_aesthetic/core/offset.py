@@ -112,8 +112,8 @@ class OffsetField:
     def features(self):
         return self.basis.features()
 
-    def knot_jumps(self):
-        before, after, turn = self.basis.knot_jumps()
+    def knot_jumps(self, knots=None):
+        before, after, turn = self.basis.knot_jumps(knots)
         return before / self._f(before), after / self._f(after), turn
 
     def seam(self, boundaries, trends):

@@ -84,8 +84,9 @@ class CurvatureReport:
         boundaries, kinds, trends = field.features()
         self._boundaries = boundaries
         self.extrema, self.inflections, self.discontinuities = [], [], []
-        jumps = field.knot_jumps()
         inner = boundaries[1:-1]
+        jumps = iter(zip(*(x.tolist() for x in field.knot_jumps(
+            [int(v) - 1 for v, kind in zip(inner, kinds) if kind == "discontinuity"]))))
         kappa = field.curvature(inner).tolist()
         for j, (v, kind, (u, s, point)) in enumerate(zip(inner, kinds, self._locate(inner))):
             if kind in ("max", "min"):
@@ -93,9 +94,7 @@ class CurvatureReport:
             elif kind == "inflection":
                 self.inflections.append(u)
             elif kind == "discontinuity":
-                k = int(v) - 1
-                self.discontinuities.append(Discontinuity(
-                    u, float(jumps[0][k]), float(jumps[1][k]), float(jumps[2][k]), s, point))
+                self.discontinuities.append(Discontinuity(u, *next(jumps), s, point))
         seam_kind = self._add_seam(field.seam(boundaries, trends))
         self._trends = np.array(trends)
         at_seam = seam_kind in ("max", "min", "inflection")

@@ -17,7 +17,7 @@ import Part
 
 from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
 from ..core.curvature import PARAMETER_SLACK
-from ..core.nurbs import oriented
+from ..core.nurbs import DegenerateCurve, oriented
 from ..core.offset import OffsetField
 
 # Uneven fractions of the range at which a conversion is checked to keep the parameters: a
@@ -27,6 +27,7 @@ PARAMETER_CHECKS = (0.0, 0.1, 0.27, 0.41, 0.63, 0.79, 0.93, 1.0)
 INFINITE_PARAMETER = 1e100   # OCC's Precision::Infinite() is 2e100: an unbounded line or curve
 CONICS = (Part.Circle, Part.Ellipse, Part.Hyperbola, Part.Parabola)
 CONIC_NAMES = [c.__name__ for c in CONICS]
+ZERO_LENGTH_EDGE = "degenerate edge: it has zero length"
 
 
 def curve_and_range(shape):
@@ -39,8 +40,8 @@ def curve_and_range(shape):
             what = "no edge" if not edges else f"{len(edges)} edges: analyse them one by one"
             raise ValueError(f"analyze() takes one edge; this {shape.ShapeType} has {what}")
         edge = edges[0]
-        if edge.Degenerated or edge.Length <= 0:   # degenerated: a sphere's pole, no curve
-            raise ValueError("degenerate edge: it has zero length")
+        if edge.Degenerated:   # a sphere's pole: no curve
+            raise DegenerateCurve(ZERO_LENGTH_EDGE)
         first, last = edge.ParameterRange
         return edge.Curve, first, last
     if all(hasattr(shape, a) for a in ("FirstParameter", "LastParameter", "value", "toShape")):
@@ -156,7 +157,12 @@ def analyze_shape(shape, name=None):
         return CurvatureReport(None, name=name, to_curve=offset[1], from_curve=offset[2],
                                field=offset[0])
     nurbs, to_curve, from_curve = to_nurbs(curve, first, last)
-    return CurvatureReport(nurbs, name=name, to_curve=to_curve, from_curve=from_curve)
+    try:
+        return CurvatureReport(nurbs, name=name, to_curve=to_curve, from_curve=from_curve)
+    except DegenerateCurve:
+        if isinstance(shape, Part.Shape):   # found here, not by edge.Length: that integrates
+            raise DegenerateCurve(ZERO_LENGTH_EDGE) from None
+        raise
 
 
 def _planar_offset(curve, first, last):

@@ -1,7 +1,8 @@
 """The curvature comb's task panel (Gui.Control.showDialog, not modal).
 
-Every change sets the comb's property and recomputes it at once.  OK keeps the changes; Cancel
-puts back the settings the comb had when the panel opened.  The panel closes the document's
+Every change sets the comb's property and recomputes it at once, live (`live_edit`: the view
+provider draws the comb's arrays; the Shape with its OCC edges waits).  OK builds the Shape
+and keeps the changes; Cancel puts back the settings the comb had when the panel opened.  The panel closes the document's
 transaction: opened by the command (the comb and the panel's changes are one undo step) or
 by the panel itself when it edits an existing comb.
 """
@@ -9,7 +10,7 @@ from PySide import QtCore, QtGui
 
 import FreeCADGui
 
-from ..objects.comb import COLOURINGS, DENSITY_MODES, MODES, SETTINGS
+from ..objects.comb import COLOURINGS, DENSITY_MODES, MODES, SETTINGS, live_edit
 
 SETTING_NAMES = [name for _, name, _, _, _ in SETTINGS if name != "Sources"]
 SLIDER_STEPS = 1000        # the scale slider spans SLIDER_DECADES around the scale it starts
@@ -121,7 +122,10 @@ class CombTaskPanel:
     # -- the object follows the widgets -----------------------------------------------------
     def _apply(self, name, value):
         setattr(self.obj, name, value)
-        self.obj.recompute()
+        with live_edit(self.obj):
+            self.obj.recompute()
+        if self.obj.ViewObject is not None:
+            self.obj.ViewObject.Proxy.redraw()
         FreeCADGui.updateGui()
 
     def _auto_changed(self, on):
@@ -167,6 +171,7 @@ class CombTaskPanel:
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
 
     def accept(self):
+        self.obj.recompute()           # the Shape of the live edit, in the same undo step
         self.document.commitTransaction()
         self._close()
         return True

@@ -13,9 +13,11 @@ Display mode "Comb", a separator named COMB_NODE under the object's transform (i
                          "inflection" (overlay's shapes and colours)
 
 During a recompute the comb writes its data first and its Shape last: the drawing is rebuilt
-once, on the Shape.  Otherwise (a restored file, undo, a property set by hand) each part is
-rebuilt from what it depends on, and a colour list that does not fit the teeth (yet) falls
-back to the plain colour.
+once, on the Shape, from the arrays the comb computed (its proxy's `drawing`) while they are
+those of the Shape; from the Shape's edges otherwise (a restored file, undo).  A live edit in
+the task panel leaves the Shape alone and calls `redraw` (arrays only).  Otherwise (a property
+set by hand) each part is rebuilt from what it depends on, and a colour list that does not
+fit the teeth (yet) falls back to the plain colour.
 """
 import os
 
@@ -80,6 +82,7 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         for node in (self.teeth, self.envelope, self.markers):
             self.root.addChild(node)
         self.tips = np.zeros((0, 3))
+        self.size = 1.0                     # of the teeth's bases: scales the markers
         self.nearest_tip = np.zeros(0, dtype=int)    # per envelope vertex
         vobj.addDisplayMode(self.root, DISPLAY_MODE)
         self._refresh(DATA)
@@ -104,6 +107,10 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         elif prop == "Shape":
             self._refresh(DATA)
 
+    def redraw(self):
+        """Everything again, from the comb's arrays: after a live edit (no Shape change)."""
+        self._refresh(DATA)
+
     def _refresh(self, props):
         if not DATA <= set(self.Object.PropertiesList):
             return        # a file being restored: the properties come later, one by one
@@ -121,29 +128,45 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         matrix = np.array(self.Object.Placement.inverse().toMatrix().A).reshape(4, 4)
         return np.asarray(points).reshape(-1, 3) @ matrix[:3, :3].T + matrix[:3, 3]
 
-    def _size(self):
-        box = self.Object.Shape.BoundBox     # invalid for an empty comb (a straight source)
-        return max(box.DiagonalLength, 1e-9) if box.isValid() else 1.0
+    def _drawing(self):
+        """The comb's arrays (`objects.comb.Drawing`) if they are what it shows: those of
+        its Shape, or of a live edit; None otherwise (a restored file, an undo)."""
+        proxy = getattr(self.Object, "Proxy", None)
+        drawing = getattr(proxy, "drawing", None)
+        if drawing is None or len(drawing.bases) != self.Object.ToothCount:
+            return None
+        if drawing.shape is None:
+            return drawing if getattr(proxy, "shape_stale", False) else None
+        return drawing if drawing.shape.isSame(self.Object.Shape) else None
 
     def _draw_geometry(self):
-        shape = self.Object.Shape
-        edges = shape.Edges if not shape.isNull() else []
-        count = min(self.Object.ToothCount, len(edges))
-        ends = self._to_local([[tuple(e.Vertexes[0].Point), tuple(e.Vertexes[-1].Point)]
-                               for e in edges[:count]])
+        drawing = self._drawing()
+        if drawing is not None:
+            count = len(drawing.bases)
+            ends = np.column_stack([drawing.bases, drawing.tips]).reshape(-1, 3)
+            polylines, nearest = drawing.envelopes, drawing.nearest_tooth
+        else:
+            shape = self.Object.Shape
+            edges = shape.Edges if not shape.isNull() else []
+            count = min(self.Object.ToothCount, len(edges))
+            ends = self._to_local([[tuple(e.Vertexes[0].Point), tuple(e.Vertexes[-1].Point)]
+                                   for e in edges[:count]])
+            deflection = ENVELOPE_DEFLECTION * _diagonal(ends[0::2])
+            polylines = [self._to_local([tuple(p) for p in e.discretize(Deflection=deflection)])
+                         for e in edges[count:]]
+            polylines = [p for p in polylines if len(p) >= 2]
+            nearest = None
+        self.size = _diagonal(ends[0::2])
         self.tips = ends[1::2]
         _set_lines(self.tooth_points, self.tooth_lines, [ends], [2] * count)
-        deflection = ENVELOPE_DEFLECTION * self._size()
-        polylines = [self._to_local([tuple(p) for p in e.discretize(Deflection=deflection)])
-                     for e in edges[count:]]
-        polylines = [p for p in polylines if len(p) >= 2]
         counts = [len(p) for p in polylines]
         _set_lines(self.envelope_points, self.envelope_lines, polylines, counts)
-        self.envelope_outline.numVertices.setValues(0, len(counts), counts)
-        self.envelope_outline.numVertices.setNum(len(counts))
-        vertices = np.concatenate(polylines) if polylines else np.zeros((0, 3))
-        self.nearest_tip = (cKDTree(self.tips).query(vertices)[1] if len(self.tips) and
-                            len(vertices) else np.zeros(len(vertices), dtype=int))
+        _set_counts(self.envelope_outline, counts)
+        if nearest is None:
+            vertices = np.concatenate(polylines) if polylines else np.zeros((0, 3))
+            nearest = (cKDTree(self.tips).query(vertices)[1] if len(self.tips) and len(vertices)
+                       else np.zeros(len(vertices), dtype=int))
+        self.nearest_tip = nearest
 
     def _paint(self):
         count = len(self.tips)
@@ -158,12 +181,16 @@ class ViewProviderCurvatureComb(PanelViewProvider):
                      np.tile(PLAIN_COLOUR, (len(self.nearest_tip), 1)))
 
     def _draw_markers(self):
-        self.markers.removeAllChildren()
         obj = self.Object
         points, kinds = list(obj.MarkerPoints), list(obj.MarkerKinds)
+        radius = overlay.MARKER_SIZE * self.size
+        drawn = (obj.Markers, [tuple(p) for p in points], kinds, radius)
+        if drawn == getattr(self, "_markers_drawn", None):
+            return           # a scale step: thousands of markers need not be built again
+        self._markers_drawn = drawn
+        self.markers.removeAllChildren()
         if not (obj.Markers and points and len(points) == len(kinds)):
             return
-        radius = overlay.MARKER_SIZE * self._size()
         for kind in MARKER_KINDS:
             # MarkerPoints are in the comb's own frame, like the untransformed Shape.
             where = [tuple(p) for p, k in zip(points, kinds) if k == kind]
@@ -179,6 +206,11 @@ class ViewProviderCurvatureComb(PanelViewProvider):
             return False
         FreeCADGui.Control.showDialog(CombTaskPanel(vobj.Object))
         return True
+
+
+def _diagonal(points):
+    """The diagonal of the points' box (1 for no points: a comb on straight edges)."""
+    return max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-9) if len(points) else 1.0
 
 
 def _group(name, pickable=True):
@@ -197,17 +229,22 @@ def _line_style(width):
     return style
 
 
+# Coin's fields take numpy arrays of their own type whole: no Python list per vertex.
 def _set_lines(coordinates, lines, polylines, counts):
     points = np.concatenate(polylines) if polylines and len(counts) else np.zeros((0, 3))
-    coordinates.point.setValues(0, len(points), points.tolist())
+    coordinates.point.setValues(0, len(points), np.asarray(points, dtype=np.float32))
     coordinates.point.setNum(len(points))
-    lines.numVertices.setValues(0, len(counts), counts)
+    _set_counts(lines, counts)
+
+
+def _set_counts(lines, counts):
+    lines.numVertices.setValues(0, len(counts), np.asarray(counts, dtype=np.int32))
     lines.numVertices.setNum(len(counts))
 
 
 def _set_colours(material, colours):
-    colours = np.asarray(colours, dtype=float).reshape(-1, 3)
+    colours = np.asarray(colours, dtype=np.float32).reshape(-1, 3)
     if not len(colours):
-        colours = np.array([PLAIN_COLOUR])
-    material.diffuseColor.setValues(0, len(colours), colours.tolist())
+        colours = np.array([PLAIN_COLOUR], dtype=np.float32)
+    material.diffuseColor.setValues(0, len(colours), colours)
     material.diffuseColor.setNum(len(colours))

@@ -16,14 +16,15 @@ there) empties the Shape and the data, prints the reason and leaves the object i
 Headless: nothing here imports the GUI.
 """
 import numbers
+from contextlib import contextmanager
 
 import numpy as np
 
 import FreeCAD
 import Part
 
-from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, comb_size, envelope_spline,
-                         tooth_colours as _tooth_colours)
+from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
+                         principal_diagonal, size_points, tooth_colours as _tooth_colours)
 from ..core.curvature import CurvatureField
 from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
 from .. import arguments
@@ -108,30 +109,45 @@ class CurvatureComb(FeatureProxy):
             self.set_editor_modes(obj)
 
     def execute(self, obj):
+        """Recomputes the comb.  During a live edit (`live_edit`: the task panel's changes)
+        the teeth and the envelope go to `drawing` only, for the view provider, and the Shape
+        is left as it was (marked stale) until a recompute outside the edit builds it: tens
+        of thousands of OCC edges per slider step would freeze the GUI."""
+        live = getattr(self, "live", False)
         try:
-            curves = [to_nurbs(*curve_and_range(edge))[0] for edge in source_edges(obj)]
-            if not curves:
-                raise ValueError("no source edges: the linked objects were deleted, or none "
-                                 "were given")
-            entries = self._cached_fields(curves)
-            shape, results, scale = build(obj, entries, comb_size(curves))
+            entries = getattr(self, "_entries", None) if live else None
+            if not entries:        # (a live edit changes the settings, not the sources)
+                curves = [to_nurbs(*curve_and_range(edge))[0] for edge in source_edges(obj)]
+                if not curves:
+                    raise ValueError("no source edges: the linked objects were deleted, or "
+                                     "none were given")
+                entries = self._entries = self._cached_fields(curves)
+            size = principal_diagonal(np.concatenate([entry[3] for entry in entries]))
+            shape, results, scale, self.drawing = build(obj, entries, size,
+                                                        with_shape=not live)
         except SOURCE_ERRORS as error:
             raise self._failure(obj, error) from None
         if obj.AutoScale:
             obj.Scale = scale
         for name, value in results.items():
             setattr(obj, name, value)
-        obj.Shape = shape
+        self.shape_stale = live
+        if not live:
+            obj.Shape = shape
+            self.drawing.shape = obj.Shape
 
     def _cached_fields(self, curves):
-        """[field, markers or None] of each curve, reused while the curve is unchanged: a
-        change of the settings alone rebuilds no curvature field and finds no feature again."""
+        """[field, markers or None, {settings: CombCurve}, `size_points`] of each curve,
+        reused while the curve is unchanged: a change of the settings alone rebuilds no
+        curvature field and finds no feature again, and a change of the scale or side
+        samples nothing again."""
         previous, self._fields = getattr(self, "_fields", {}), {}
         entries = []
         for curve in curves:
             key = (curve.degree, curve.knots.tobytes(), curve.poles.tobytes(),
                    curve.weights.tobytes(), curve.origin.tobytes(), curve.closed)
-            entry = self._fields.get(key) or previous.get(key) or [CurvatureField(curve), None]
+            entry = (self._fields.get(key) or previous.get(key)
+                     or [CurvatureField(curve), None, {}, size_points(curve)])
             self._fields[key] = entry
             entries.append(entry)
         return entries
@@ -147,11 +163,37 @@ class CurvatureComb(FeatureProxy):
                      "MarkerKinds"):
             setattr(obj, name, [])
         FreeCAD.Console.PrintError(message + "\n")
+        self.drawing, self.shape_stale, self._entries = None, False, None
         return ValueError(message)
 
     def loads(self, state):
         super().loads(state)
-        self._fields = {}
+        self._fields, self._entries = {}, None
+
+
+class Drawing:
+    """What a comb's view provider draws, as arrays in the comb's coordinates: bases and tips
+    of the teeth (n, 3), the envelope as polylines and, per polyline point, the tooth nearest
+    to it (whose colour it takes); `shape` is the Shape built with them (None while a live
+    edit leaves the Shape stale)."""
+
+    def __init__(self, bases, tips, envelopes, nearest_tooth):
+        self.bases, self.tips, self.envelopes = bases, tips, envelopes
+        self.nearest_tooth = np.asarray(nearest_tooth, dtype=int)
+        self.shape = None
+
+
+@contextmanager
+def live_edit(comb):
+    """Recomputes of `comb` inside the block are live: `drawing` only, no Shape (see
+    CurvatureComb.execute).  The Shape is built on the next recompute after it."""
+    comb.Proxy.live = True
+    try:
+        yield
+    finally:
+        comb.Proxy.live = False
+        if getattr(comb.Proxy, "shape_stale", False):
+            comb.touch()
 
 
 def source_edges(comb):
@@ -173,17 +215,24 @@ def source_edges(comb):
     return edges
 
 
-def build(obj, entries, size):
-    """(Shape, results by property name, scale) of a comb with obj's settings on the curves
-    of `entries` ([field, markers or None]; the markers are stored there once found)."""
+def build(obj, entries, size, with_shape=True):
+    """(Shape, results by property name, scale, Drawing) of a comb with obj's settings on
+    the curves of `entries` (`_cached_fields`; the markers and samples are stored there once
+    found).  with_shape False: no Shape (None), the Drawing only."""
     spacing = obj.ToothSpacing.Value if obj.DensityMode == "Per length" else None
-    combs = [CombCurve(field, size, obj.Mode.lower(), obj.TeethPerSpan, spacing, obj.Refine)
-             for field, _ in entries]
+    sampling = (obj.Mode.lower(), obj.TeethPerSpan, spacing, obj.Refine)
+    combs = []
+    for field, _, sampled, _ in entries:
+        if sampling not in sampled:
+            sampled.clear()            # one sampling kept per curve: the current one
+            sampled[sampling] = CombCurve(field, size, *sampling)
+        combs.append(sampled[sampling])
     scale = auto_scale(combs, size) if obj.AutoScale else obj.Scale
     flip = obj.Side == "Concave"
     min_length = max(MIN_TOOTH, MIN_TOOTH_RTOL * size)
-    teeth, envelopes, curvature, alpha, trend = [], [], [], [], []
-    markers, kinds = [], []
+    all_bases, all_tips, splines, curvature, alpha, trend = [], [], [], [], [], []
+    polylines, nearest, markers, kinds = [], [], [], []
+    first_tooth = 0                        # of this curve, among all the comb's teeth
     for comb, entry in zip(combs, entries):
         drawn, bases, tips = comb.teeth(scale, flip, min_length)
         tallest = np.linalg.norm(tips - bases, axis=1).max(initial=0.0)
@@ -191,26 +240,46 @@ def build(obj, entries, size):
             raise ValueError(f"Scale {scale:g} makes a tooth {tallest:.3g} mm long, more than "
                              f"{MAX_TOOTH_RATIO:g} times the edges' size ({size:.3g} mm): "
                              "lower Scale, or turn AutoScale on")
-        teeth += [Part.makeLine(b, t) for b, t in zip(map(tuple, bases.tolist()),
-                                                        map(tuple, tips.tolist()))]
+        all_bases.append(bases)
+        all_tips.append(tips)
+        if obj.Envelope:
+            for samples, s, spline in comb.envelope_splines(scale, flip, min_length):
+                splines.append(spline)
+                points, nearest_sample = envelope_polyline(spline, s)
+                polylines.append(points)
+                nearest.append(first_tooth + _nearest_drawn(drawn, samples[nearest_sample]))
+        first_tooth += len(drawn)
         curvature.append(comb.curvature[drawn])
         if obj.Colouring == "Alpha":
             alpha.append(comb.alpha()[drawn])
         if obj.Colouring != "None":
             trend.append(comb.trend()[drawn])
-        if obj.Envelope:
-            envelopes += [_bspline_edge(*envelope_spline(s, points))
-                          for s, points in comb.envelopes(scale, flip, min_length)]
         if obj.Markers:
             if entry[1] is None:
                 entry[1] = comb.markers()
             points, names = entry[1]
             markers += [FreeCAD.Vector(*p) for p in points.tolist()]
             kinds += names
-    results = {"ToothCount": len(teeth), "ToothCurvatures": _joined(curvature),
+    bases, tips = np.concatenate(all_bases), np.concatenate(all_tips)
+    drawing = Drawing(bases, tips, polylines, _joined(nearest))
+    shape = None
+    if with_shape:
+        teeth = [Part.makeLine(b, t) for b, t in zip(map(tuple, bases.tolist()),
+                                                       map(tuple, tips.tolist()))]
+        shape = Part.Compound(teeth + [_bspline_edge(*spline) for spline in splines])
+    results = {"ToothCount": len(bases), "ToothCurvatures": _joined(curvature),
                "ToothAlphas": _joined(alpha), "ToothTrends": [int(t) for t in _joined(trend)],
                "MarkerPoints": markers, "MarkerKinds": kinds}
-    return Part.Compound(teeth + envelopes), results, float(scale)
+    return shape, results, float(scale), drawing
+
+
+def _nearest_drawn(drawn, samples):
+    """For sample indices, the index into `drawn` (the samples with a tooth, sorted) of the
+    drawn tooth nearest to each."""
+    at = np.clip(np.searchsorted(drawn, samples), 0, len(drawn) - 1)
+    before = np.maximum(at - 1, 0)
+    closer = np.abs(drawn[before] - samples) < np.abs(drawn[at] - samples)
+    return np.where(closer, before, at)
 
 
 def _joined(parts):

@@ -323,6 +323,24 @@ def test_envelope_spline_passes_through_the_tips(count):
     np.testing.assert_allclose(ends, tips, atol=1e-9)
 
 
+@pytest.mark.parametrize("scale, flip", [(1.0, False), (2.5, True), (1e-3, False)])
+def test_envelope_splines_are_those_of_the_tips(scale, flip):
+    """The poles fitted once and combined for a scale (envelope_splines) are those of the
+    spline through that scale's tips (envelope_spline): the fit is linear in its data."""
+    comb = comb_of(cubic_inflection(), per_span=10)
+    combined = comb.envelope_splines(scale, flip)
+    direct = comb.envelopes(scale, flip)
+    assert len(combined) == len(direct) >= 1
+    for (samples, s, spline), (s_direct, tips) in zip(combined, direct):
+        np.testing.assert_array_equal(comb.s[samples], s)
+        degree, knots, mults, poles = envelope_spline(s_direct, tips)
+        np.testing.assert_array_equal(s, s_direct)
+        assert spline[0] == degree
+        np.testing.assert_array_equal(spline[1], knots)
+        np.testing.assert_array_equal(spline[2], mults)
+        np.testing.assert_allclose(spline[3], poles, rtol=0, atol=1e-12 * np.abs(poles).max())
+
+
 # -- colouring data and markers -----------------------------------------------------------------
 def test_alpha_and_trend_on_the_tcubic():
     comb = comb_of(tcubic(), per_span=16)

@@ -53,6 +53,18 @@ def scale_error(comb, edge):
     return max(misses) if misses else math.inf
 
 
+def drawn_scale_error(comb, edge):
+    """Largest miss of the drawn teeth's lengths against Scale x OCC's curvature at their
+    bases, over the edge's size (Coin keeps float32 coordinates: a relative error of the
+    length would grow on short teeth)."""
+    points, _ = drawn_teeth(comb_node(comb))
+    curve, size, misses = edge.Curve, edge.BoundBox.DiagonalLength, []
+    for base, tip in points + np.array(tuple(comb.Placement.Base)):
+        kappa = curve.curvature(curve.parameter(FreeCAD.Vector(*base)))
+        misses.append(abs(np.linalg.norm(tip - base) - comb.Scale * kappa) / size)
+    return max(misses) if len(points) == comb.ToothCount and misses else math.inf
+
+
 def comb_node(comb):
     from freecad_aesthetic.gui.comb_viewprovider import COMB_NODE
     search = coin.SoSearchAction()
@@ -247,16 +259,15 @@ def run():
           and not auto_box.isChecked() and abs(comb.Scale / wanted_scale - 1) < 1e-12
           and abs(spin.value() - comb.Scale) <= 10 ** -comb_panel.SCALE_DECIMALS,
           f"Scale {comb.Scale}, wanted {wanted_scale}, box {spin.value()}")
-    check("slider: tooth length / OCC curvature = the new scale",
-          scale_error(comb, edge) < SCALE_RTOL, scale_error(comb, edge))
-    points, _ = drawn_teeth(comb_node(comb))
-    shape_teeth = np.array(teeth_of(comb)) - np.array(tuple(comb.Placement.Base))
-    check("slider: the drawing follows the Shape", points.shape == shape_teeth.shape
-          and np.abs(points - shape_teeth).max() < COIN_RTOL * edge.BoundBox.DiagonalLength)
+    # A live edit: the drawing follows at once, the Shape (OCC edges) when the panel commits.
+    check("slider: drawn tooth length = the new scale x OCC curvature",
+          drawn_scale_error(comb, edge) < COIN_RTOL, drawn_scale_error(comb, edge))
+    check("slider: the Shape waits for OK (live edit)", comb.Proxy.shape_stale
+          and "Touched" in comb.State, comb.State)
     spin.setValue(2 * auto_scale)
     settle(0.3)
-    check("spin box: Scale and the Shape follow", abs(comb.Scale - 2 * auto_scale)
-          <= 10 ** -comb_panel.SCALE_DECIMALS and scale_error(comb, edge) < SCALE_RTOL,
+    check("spin box: Scale and the drawing follow", abs(comb.Scale - 2 * auto_scale)
+          <= 10 ** -comb_panel.SCALE_DECIMALS and drawn_scale_error(comb, edge) < COIN_RTOL,
           f"{comb.Scale} vs {2 * auto_scale}")
 
     # Colouring and markers from the panel.
@@ -295,6 +306,13 @@ def run():
     settle(0.5)
     check("OK closes the panel, keeps the comb", not FreeCADGui.Control.activeDialog()
           and combs(document) == [comb] and abs(comb.Scale - auto_scale) < 1e-5)
+    points, _ = drawn_teeth(comb_node(comb))
+    shape_teeth = np.array(teeth_of(comb)) - np.array(tuple(comb.Placement.Base))
+    check("OK: the Shape is built, at the panel's scale, and drawn",
+          not comb.Proxy.shape_stale and "Touched" not in comb.State
+          and scale_error(comb, edge) < SCALE_RTOL and points.shape == shape_teeth.shape
+          and np.abs(points - shape_teeth).max() < COIN_RTOL * edge.BoundBox.DiagonalLength,
+          (comb.State, scale_error(comb, edge)))
     check("one undo step added", document.UndoCount == undo_before + 1,
           f"{undo_before} -> {document.UndoCount}: {document.UndoNames}")
     document.undo()
