@@ -26,7 +26,8 @@ OUTLINE = "0.3"              # dark edge under painted lines: light tones stay v
 ALPHA_VIEW = (-4.0, 5.0)     # widest alpha range shown: alpha runs to +-inf at extrema
 REFERENCE_ALPHAS = {-1.0: "clothoid", 1.0: "log spiral", 2.0: "involute"}
 SAMPLES_PER_SPAN = 64
-SAMPLE_BUDGET = 6000         # points per plot: many edges get fewer samples each
+SAMPLE_BUDGET = 6000         # points per plot: many edges get fewer samples each,
+MIN_SAMPLES_PER_SPAN = 2     # down to this many
 MAX_LEGEND_PIECES = 4        # more pieces: their alphas are labelled on the alpha plot
 MAX_ALPHA_LABELS = 12
 MIN_LABELLED_PIECE = 0.1     # fraction of the arc length a piece needs for its alpha label
@@ -65,7 +66,8 @@ def draw_analysis(figure, reports, unit="mm"):
     shape = (1, 3) if side_by_side(figure) else (3, 1)
     kappa_axes, lcg_axes, alpha_axes = figure.subplots(*shape).ravel()
     spans = sum(report.field.spans for report in reports)
-    per_span = int(np.clip(SAMPLE_BUDGET / max(spans, 1), 8, SAMPLES_PER_SPAN))
+    per_span = int(np.clip(SAMPLE_BUDGET / max(spans, 1), MIN_SAMPLES_PER_SPAN,
+                           SAMPLES_PER_SPAN))
     samples = [report.sample(per_span) for report in reports]
     colours = [painted_colours(r, s) for r, s in zip(reports, samples)]
     _draw_curvature(kappa_axes, reports, samples, colours, unit)
@@ -146,7 +148,11 @@ def _add_painted(axes, parts):
         return
     segments = np.concatenate([p[0] for p in parts])
     colours = np.concatenate([p[1] for p in parts])
-    axes.add_collection(LineCollection(segments, colors=OUTLINE, linewidths=4.2, zorder=2))
+    # The outline in one colour is one path (segments apart by NaN): a collection of a path
+    # per segment costs ten times more to build and draw.
+    apart = np.concatenate([segments, np.full((len(segments), 1, 2), np.nan)], axis=1)
+    axes.plot(*apart.reshape(-1, 2).T, color=OUTLINE, linewidth=4.2, zorder=2,
+              solid_capstyle="butt", scalex=False, scaley=False)
     axes.add_collection(LineCollection(segments, colors=colours, linewidths=2.6, zorder=3))
 
 
@@ -204,11 +210,13 @@ def _lcg_window(report, sample, index):
 def _draw_lcg(axes, reports, samples, unit):
     painted, fitted, legend = [], [], []
     for report, sample in zip(reports, samples):
+        piece_colours = aesthetic_colours([p.lcg_slope for p in report.pieces],
+                                          [TREND_SIGN[p.trend] for p in report.pieces])
         for index, piece in enumerate(report.pieces):
             x, y = _lcg_window(report, sample, index)
             if piece.trend == "constant" or len(x) < 2:
                 continue
-            colour = aesthetic_colours(piece.lcg_slope, TREND_SIGN[piece.trend])
+            colour = piece_colours[index:index + 1]
             painted.append(_segments(x, y, np.zeros(len(x)), np.repeat(colour, len(x), 0)))
             if np.isfinite(piece.lcg_slope):
                 ends = np.array([x.min(), x.max()])

@@ -28,7 +28,8 @@ def alpha_from_log_derivatives(field, v, g, g1, h):
     return np.where(field.constant[span] | ~np.isfinite(alpha), np.nan, alpha)
 
 
-def _lcg(kappa, g, speed):
+def lcg_from_local(kappa, g, speed):
+    """LCG points from the field's local values (`CurvatureField.local`)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return -np.log(np.abs(kappa)), np.log(speed / np.abs(g))
 
@@ -41,13 +42,13 @@ def pointwise_alpha(field, v):
 def lcg_points(field, v):
     """(log rho, log(rho |ds/drho|)) at v."""
     kappa, g, _, _, speed = field.local(v)
-    return _lcg(kappa, g, speed)
+    return lcg_from_local(kappa, g, speed)
 
 
 def alpha_and_lcg_points(field, v):
     """(pointwise alpha, log rho, log(rho |ds/drho|)) at v from one evaluation."""
     kappa, g, g1, h, speed = field.local(v)
-    return (alpha_from_log_derivatives(field, v, g, g1, h), *_lcg(kappa, g, speed))
+    return (alpha_from_log_derivatives(field, v, g, g1, h), *lcg_from_local(kappa, g, speed))
 
 
 def fit_lines(x, y, starts):

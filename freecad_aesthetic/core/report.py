@@ -127,10 +127,13 @@ class CurvatureReport:
         """[(u, s, point)] for span-space positions v (an array)."""
         t = self.field.to_parameter(v)
         u = np.asarray(self._from_curve(t), dtype=float).tolist()
-        points = self.field.curve.point(t)
-        if points.shape[1] == 2:
-            points = np.column_stack([points, np.zeros(len(t))])
+        points = self._points(t)
         return list(zip(u, self.field.arc_length(v).tolist(), map(tuple, points.tolist())))
+
+    def _points(self, t):
+        """(n, 3) points at the curve's own parameters t."""
+        points = self.field.curve.point(t)
+        return points if points.shape[1] == 3 else np.column_stack([points, np.zeros(len(t))])
 
     def _v(self, u):
         return self.field.to_span_space(self._to_curve(np.asarray(u, dtype=float)))
@@ -197,6 +200,10 @@ class CurvatureReport:
         """Arc length from the start of the curve to u."""
         return self.field.arc_length(self._v(u))
 
+    def points(self, u):
+        """(n, 3) points of the curve at parameters u (an array)."""
+        return self._points(self.field.to_parameter(self._v(u)))
+
     def lcg(self, u):
         """LCG points (log rho, log(rho |ds/drho|)) at u."""
         return lcg.lcg_points(self.field, self._v(u))
@@ -218,21 +225,38 @@ class CurvatureReport:
         return lcg.lac_energy(self.field, alpha)
 
     def sample(self, per_span=32):
-        """Dense samples for plots: dict of arrays u, s, curvature, alpha, lcg_x, lcg_y, piece.
+        """Dense samples for plots: dict of arrays u, s, curvature, alpha, lcg_x, lcg_y, piece
+        (read-only: computed once per per_span, for the plots, the overlay and the summary).
         Each piece is sampled on its own, so no sample straddles a feature."""
+        samples = self.__dict__.setdefault("_samples", {})
+        if per_span not in samples:
+            samples[per_span] = self._sample(per_span)
+        return dict(samples[per_span])
+
+    def _sample(self, per_span):
         parts = []
         for index, (v0, v1) in enumerate(zip(self._boundaries[:-1], self._boundaries[1:])):
-            count = max(8, int(per_span * (v1 - v0)) + 2)
+            count = max(min(8, per_span + 1), int(per_span * (v1 - v0)) + 2)
             parts.append((np.linspace(v0, v1, count), index))
         v = np.concatenate([p[0] for p in parts])
         piece = np.concatenate([np.full(len(p[0]), p[1]) for p in parts])
-        x, y = lcg.lcg_points(self.field, v)
-        return {"u": self._from_curve(self.field.to_parameter(v)),
-                "s": self.field.arc_length(v), "curvature": self.field.curvature(v),
-                "alpha": lcg.pointwise_alpha(self.field, v), "lcg_x": x, "lcg_y": y,
-                "piece": piece}
+        kappa, g, g1, h, speed = self.field.local(v)
+        x, y = lcg.lcg_from_local(kappa, g, speed)
+        sample = {"u": np.asarray(self._from_curve(self.field.to_parameter(v)), dtype=float),
+                  "s": self.field.arc_length(v), "curvature": kappa,
+                  "alpha": lcg.alpha_from_log_derivatives(self.field, v, g, g1, h),
+                  "lcg_x": x, "lcg_y": y, "piece": piece}
+        for values in sample.values():
+            values.setflags(write=False)
+        return sample
 
     def summary(self):
+        """The analysis as text (made once: the Report view and the panel both show it)."""
+        if "_summary" not in self.__dict__:
+            self._summary = self._summary_text()
+        return self._summary
+
+    def _summary_text(self):
         lines = [f"Curvature analysis{': ' + self.name if self.name else ''}"]
         curve = self.field.curve
         lo, hi = self.domain
@@ -249,8 +273,10 @@ class CurvatureReport:
                          + (f", with {len(self.discontinuities)} corner(s)"
                             if self.discontinuities else ""))
         else:
-            sample = self.sample(8)["curvature"]
-            lines.append(f"  curvature from {np.nanmin(sample):.6g} to {np.nanmax(sample):.6g}")
+            # kappa is monotone on each piece (signed too: pieces end at inflections), so
+            # its range is that of the pieces' ends.
+            ends = [k for p in self.pieces for k in (p.curvature0, p.curvature1)]
+            lines.append(f"  curvature from {np.nanmin(ends):.6g} to {np.nanmax(ends):.6g}")
             verdict = "monotone" if self.is_monotone else "NOT monotone"
             lines.append(f"  curvature is {verdict}: {len(self.extrema)} extremum(a), "
                          f"{len(self.inflections)} inflection(s), "

@@ -1,5 +1,6 @@
 """GUI commands: Analyze curvature, Clear analysis.  Importing this module registers them."""
 import os
+import time
 
 import numpy as np
 from PySide import QtGui
@@ -14,6 +15,7 @@ from . import overlay
 ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
     __file__)))), "resources", "icons")
 STATUS_SECONDS = 10
+PROGRESS_SECONDS = 0.1     # repaints while analysing: often enough to look alive, no more
 
 
 def tell(message, warning=False):
@@ -51,9 +53,13 @@ def analyze_selection():
     progress = FreeCAD.Base.ProgressIndicator()
     progress.start("Analysing curvature...", 2 * len(edges))    # analyse, then draw, each
 
-    def step():
+    shown = [time.monotonic()]
+
+    def step():          # the GUI repaints every PROGRESS_SECONDS, not after every edge
         progress.next()
-        QtGui.QApplication.processEvents()
+        if time.monotonic() - shown[0] > PROGRESS_SECONDS:
+            QtGui.QApplication.processEvents()
+            shown[0] = time.monotonic()
 
     try:
         for label, edge, placement in edges:
@@ -63,7 +69,7 @@ def analyze_selection():
                 problems.append(f"{label}: cannot analyse: {error}")
             else:
                 reports.append(report)
-                drawn.append((report, _points_on(edge, placement)))
+                drawn.append((report, _placed_points(report, placement)))
                 FreeCAD.Console.PrintMessage(report.summary() + "\n")
             step()
         view = FreeCADGui.ActiveDocument.ActiveView
@@ -88,9 +94,12 @@ def analyze_selection():
     return reports
 
 
-def _points_on(edge, placement):
+def _placed_points(report, placement):
+    """points(u): the report's curve points at u, placed (in global coordinates)."""
+    matrix = np.array(placement.toMatrix().A).reshape(4, 4)
+
     def points(u):
-        return np.array([tuple(placement.multVec(edge.valueAt(float(x)))) for x in u])
+        return report.points(np.asarray(u, dtype=float)) @ matrix[:3, :3].T + matrix[:3, 3]
     return points
 
 

@@ -25,6 +25,8 @@ OUTLINE_WIDTH = 3.0
 OUTLINE_COLOUR = (0.15, 0.15, 0.15)
 MARKER_SIZE = 0.009    # marker radius as a fraction of the analysed edges' bounding-box diagonal
 FEATURE_KINDS = ("max", "min", "inflection", "discontinuity")
+POINT_BUDGET = 40000   # painted points over all edges: many edges get fewer each, down to
+MIN_SAMPLES_PER_SPAN = 16
 
 
 def build_overlay(analyses, step=None):
@@ -37,8 +39,11 @@ def build_overlay(analyses, step=None):
     root.addChild(pick)
     features = {kind: [] for kind in FEATURE_KINDS}
     every_point = []
+    spans = sum(report.field.spans for report, _ in analyses)
+    per_span = int(np.clip(POINT_BUDGET / max(spans, 1), MIN_SAMPLES_PER_SPAN,
+                           plots.SAMPLES_PER_SPAN))
     for report, points in analyses:
-        sample = report.sample(plots.SAMPLES_PER_SPAN)
+        sample = report.sample(per_span)
         xyz = points(sample["u"])
         every_point.append(xyz)
         root.addChild(_painted_curve(xyz, sample["piece"], plots.painted_colours(report, sample)))

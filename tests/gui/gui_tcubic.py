@@ -313,7 +313,8 @@ def run():
     settle(0.5)
     curves = dock.figure.axes
     check("curves (fig. 4): one painted plot per stretch", len(curves) == len(
-        tcubic_panel.FIG4_STRETCHES) and all(len(ax.collections) == 2 for ax in curves)
+        tcubic_panel.FIG4_STRETCHES)
+        and all(len(ax.collections) == 1 and ax.lines for ax in curves)   # paint, outline
         and all(f"c = {dock.c_box.value():.3g}" in ax.get_title() for ax in curves),
         [ax.get_title() for ax in curves])
     check("fig. 4 screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-fig4.png"]))

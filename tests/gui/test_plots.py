@@ -41,7 +41,7 @@ def drawn():
 
 
 def painted_points(axes):
-    """End points of the painted segments (the second, coloured collection of each pair)."""
+    """End points of the painted segments (the coloured collections; outlines are lines)."""
     collections = [c for c in axes.collections if isinstance(c, LineCollection)
                    and c.get_linestyle()[0][1] is None]
     return np.concatenate([np.concatenate(c.get_segments()) for c in collections])
@@ -126,7 +126,7 @@ def test_family_curves_painted_by_the_closed_form_alpha(tmp_path):
     FigureCanvasAgg(figure)
     axes = plots.draw_family(figure, (1.0, 2.0), t_range=(-2.5, 2.5), samples=101)
     assert len(axes) == 2 and axes[0].get_title() == "a = 1, c = 0"
-    painted = [c for c in axes[0].collections if isinstance(c, LineCollection)][1]
+    painted = [c for c in axes[0].collections if isinstance(c, LineCollection)][-1]
     ends = np.array(painted.get_segments())                       # (pieces, 2, 2)
     t = np.linspace(-2.5, 2.5, 101)
     curve = np.column_stack([3 * t ** 2 - 9, -t ** 3 + 3 * t])
