@@ -11,6 +11,9 @@ import math
 
 import numpy as np
 
+NARROW_STEPS = 60         # Newton-bisection steps at most for one isolated root
+NARROW_TOL = 4 * np.finfo(float).eps   # a step this small (relative) has converged
+EPS = np.finfo(float).tiny
 ISOLATION_WIDTH = 1e-12   # an interval this narrow still holding several sign changes is one
                           # multiple root (or a cluster): odd multiplicity counts once
 
@@ -99,10 +102,59 @@ def split(b, t=0.5):
 
 def evaluate(b, tau):
     """Values of polynomial columns b (n+1, k) at tau (k,), by de Casteljau."""
+    return evaluate_with_slope(b, tau)[0]
+
+
+def evaluate_with_slope(b, tau):
+    """(values, derivatives) of polynomial columns b (n+1, k) at tau (k,): de Casteljau, whose
+    last but one row gives the derivative."""
     row = b
-    while row.shape[0] > 1:
+    while row.shape[0] > 2:
         row = (1 - tau) * row[:-1] + tau * row[1:]
-    return row[0]
+    if row.shape[0] == 1:
+        return row[0], np.zeros_like(row[0])
+    return (1 - tau) * row[0] + tau * row[1], (b.shape[0] - 1) * (row[1] - row[0])
+
+
+def _narrow(b, max_steps=NARROW_STEPS):
+    """The root in (0, 1) of each column of b (n+1, k) whose coefficients change sign once:
+    Newton steps from the control polygon's crossing, kept inside the bracket the signs
+    give and replaced by bisection where they leave it or do not halve the last step (so the
+    bracket at least halves every other step: 60 steps reach rounding from any start);
+    quadratic for the simple root Descartes' rule guarantees, so ~5 evaluations, not 30."""
+    k = b.shape[1]
+    n = b.shape[0] - 1
+    if k == 0:
+        return np.zeros(0)
+    signs = np.sign(b)
+    for i in range(1, len(signs)):              # zeros take the sign before them
+        signs[i] = np.where(signs[i] == 0, signs[i - 1], signs[i])
+    # The sign just right of the start (the start itself may be a root, at a knot).
+    start_sign = signs[np.argmax(signs != 0, axis=0), np.arange(k)]
+    i = np.argmax(signs[1:] != start_sign, axis=0)       # the polygon crosses in [i, i + 1]
+    left, right = b[i, np.arange(k)], b[i + 1, np.arange(k)]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = (i + np.where(left != 0, left / (left - right), 0.0)) / n
+    a, z = np.zeros(k), np.ones(k)
+    x = np.where((x > 0) & (x < 1), x, 0.5)
+    last_step = np.ones(k)
+    for _ in range(max_steps):
+        value, slope = evaluate_with_slope(b, x)
+        same = np.sign(value) == start_sign
+        a, z = np.where(same, x, a), np.where(same, z, x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = x - value / slope
+        step = np.abs(newton - x)
+        safe = (newton > a) & (newton < z) & (step <= 0.5 * last_step)
+        # Converged (the step is rounding; x is a bracket end by now, so a bisection would
+        # undo it): x stays.
+        converged = ~(step > NARROW_TOL * np.maximum(x, EPS))
+        moved = np.where(converged, x, np.where(safe, newton, (a + z) / 2))
+        last_step = np.abs(moved - x)
+        x = moved
+        if converged.all():
+            break
+    return x
 
 
 def _sign_changes(b):
@@ -113,12 +165,11 @@ def _sign_changes(b):
     return np.sum(signs[1:] * signs[:-1] < 0, axis=0)
 
 
-def roots(b, spans=None, refinements=30):
+def roots(b, spans=None):
     """Real roots of odd multiplicity inside (0, 1) of the polynomial columns b (n+1, m).
 
     Returns (span index, tau) arrays.  Intervals are halved while their coefficients change
-    sign more than once, then the single root of each is narrowed by `refinements` bisections
-    on de Casteljau values (to ~1e-9 of its interval: the caller's Newton steps finish it).
+    sign more than once; the single (so simple) root of each is then found by `_narrow`.
     Roots at exactly 0 or 1 are left to the caller (they are knots)."""
     m = b.shape[1]
     index = np.arange(m) if spans is None else np.asarray(spans)
@@ -147,16 +198,7 @@ def roots(b, spans=None, refinements=30):
     span = np.concatenate(found_span)
     lo, width = np.concatenate(found_lo), np.concatenate(found_width)
     coefficients = np.concatenate(found_coef, axis=1)
-    a, z = np.zeros(len(span)), np.ones(len(span))
-    # The sign just right of the interval's start: that of its first non-zero coefficient
-    # (the start itself may be a root, at a knot).
-    signs = np.sign(coefficients)
-    start_sign = signs[np.argmax(signs != 0, axis=0), np.arange(signs.shape[1])]
-    for _ in range(refinements):
-        mid = (a + z) / 2
-        same = np.sign(evaluate(coefficients, mid)) == start_sign
-        a, z = np.where(same, mid, a), np.where(same, z, mid)
-    tau = lo + width * (a + z) / 2
+    tau = lo + width * _narrow(coefficients)
     span = np.concatenate([span, *clusters_span]).astype(int)
     tau = np.concatenate([tau, *clusters_tau])
     inside = (tau > 0) & (tau < 1)
