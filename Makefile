@@ -52,3 +52,5 @@ bench: install
 	$(PYTHON) bench/bench_analyze.py
 	$(PYTHON) bench/bench_comb.py
 	$(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
+	QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox xvfb-run -a -s "-screen 0 1600x1000x24" \
+	    freecad bench/bench_gui.py 200

@@ -135,6 +135,8 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         drawing = getattr(proxy, "drawing", None)
         if drawing is None or len(drawing.bases) != self.Object.ToothCount:
             return None
+        if "Recompute" in self.Object.State:     # the Shape being set now is made of it
+            return drawing
         if drawing.shape is None:
             return drawing if getattr(proxy, "shape_stale", False) else None
         return drawing if drawing.shape.isSame(self.Object.Shape) else None
