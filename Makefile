@@ -7,6 +7,8 @@ OUT      ?= $(CURDIR)/demo-output
 # FreeCAD's user Mod folder, as FreeCAD itself reports it (FreeCAD.getUserAppDataDir() + "Mod").
 MOD_DIR   = $(shell $(PYTHON) tests/freecad_paths.py mod-dir)
 LINK      = $(MOD_DIR)/freecad-aesthetic
+BENCH_ROWS = $(CURDIR)/test-output/bench-rows.jsonl
+BENCH_VENV ?= /tmp/freecad-aesthetic-bench-venv
 
 .PHONY: deps install uninstall demo test test-core test-freecad test-gui screenshots bench
 
@@ -49,8 +51,18 @@ screenshots: test-gui
 	cp test-output/screenshot-*.png docs/
 
 bench: install
-	$(PYTHON) bench/bench_analyze.py
-	$(PYTHON) bench/bench_comb.py
-	$(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
-	QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox xvfb-run -a -s "-screen 0 1600x1000x24" \
-	    freecad bench/bench_gui.py 200
+	@mkdir -p test-output && rm -f $(BENCH_ROWS)
+	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_analyze.py
+	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_comb.py
+	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
+	@# pyclothoids (the LAC baseline) is a bench-only dependency, in a venv of its own.
+	@if $(PYTHON) -m venv --system-site-packages $(BENCH_VENV) >/dev/null 2>&1 \
+	    && $(BENCH_VENV)/bin/pip install -q pyclothoids >/dev/null 2>&1; then \
+	  FA_BENCH_ROWS=$(BENCH_ROWS) $(BENCH_VENV)/bin/python bench/bench_lac.py; \
+	else \
+	  echo '{"skipped": "bench_lac.py: no venv with pyclothoids (python3-venv, network)"}' \
+	    >> $(BENCH_ROWS); \
+	fi
+	FA_BENCH_ROWS=$(BENCH_ROWS) QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox \
+	    xvfb-run -a -s "-screen 0 1600x1000x24" freecad bench/bench_gui.py 200
+	@$(PYTHON) bench/table.py $(BENCH_ROWS)

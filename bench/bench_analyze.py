@@ -23,8 +23,10 @@ import numpy as np  # noqa: E402
 import Part  # noqa: E402
 
 import freecad_aesthetic as fa  # noqa: E402
+from table import record  # noqa: E402
 
 BASELINE_CALLS = 10_000
+TARGET_RATIO = 1.2         # issue 10
 SAMPLES_PER_SPAN = 40      # dense OCC sampling for the completeness check
 LOCATION_RTOL = 1e-9       # distance to the root of OCC's d kappa/du, per span length, counted
                            # as zero (the differences themselves are good to about 1e-11)
@@ -104,12 +106,14 @@ def main():
     full_time, _ = best_time(lambda: fa.analyze(curve).pieces, args.repeats)
     occ_time, _ = best_time(lambda: occ_loop(curve), args.repeats)
     ratio = analyze_time / occ_time
+    record(f"analyze(), {args.spans}-span cubic, vs OCC curvature x {BASELINE_CALLS}",
+           analyze_time * 1e3, occ_time * 1e3, TARGET_RATIO)
     print(f"fa.analyze() (exact features):  {analyze_time * 1e3:9.1f} ms  (best of {args.repeats})")
     print(f"fa.analyze() and its .pieces:   {full_time * 1e3:9.1f} ms  (with every piece's LCG fit)")
     print(f"OCC curvature(u) x {BASELINE_CALLS}:      {occ_time * 1e3:9.1f} ms  (best of "
           f"{args.repeats})")
-    print(f"ratio analyze / OCC loop:       {ratio:9.3f}  (target <= 1.0: "
-          f"{'met' if ratio <= 1.0 else 'MISSED'})")
+    print(f"ratio analyze / OCC loop:       {ratio:9.3f}  (target <= {TARGET_RATIO}: "
+          f"{'met' if ratio <= TARGET_RATIO else 'MISSED'})")
     print(f"ratio with pieces / OCC loop:   {full_time / occ_time:9.3f}")
     at_knot = sum(e.at_knot for e in report.extrema)
     print(f"extrema found: {len(report.extrema)} ({at_knot} kinks at knots), inflections: "

@@ -29,10 +29,12 @@ from freecad_aesthetic.core.comb import AUTO_FRACTION, CombCurve, comb_size  # n
 from freecad_aesthetic.core.curvature import CurvatureField  # noqa: E402
 from freecad_aesthetic.fc.adapter import curve_and_range, to_nurbs  # noqa: E402
 from freecad_aesthetic.objects.comb import make_comb  # noqa: E402
+from table import record  # noqa: E402
 
 V = FreeCAD.Vector
 SPANS = 10
-TARGET = 0.2
+TARGET = 0.5          # issue 10: a recompute with the tooth edges, per the loop's time
+ARRAYS_TARGET = 0.2   # ... and everything but the tooth edges
 
 
 def wavy_edge(index, spans=SPANS):
@@ -145,6 +147,8 @@ def main():
           f"tip distance {gap:.1e} of the comb's size")
     for colouring, (cold, warm, _) in results.items():
         extra = "" if colouring == "none" else " and markers"
+        record(f"comb recompute, {args.edges} edges moved, colouring {colouring}",
+               cold * 1e3, baseline * 1e3, TARGET)
         print(f"comb, colouring {colouring}{extra}:")
         print(f"  recompute after the sources move: {cold * 1e3:7.1f} ms   ratio "
               f"{cold / baseline:6.3f}  (target <= {TARGET}: "
@@ -169,6 +173,8 @@ def main():
     for name, seconds in times.items():
         print(f"  {name:24s} {seconds * 1e3:7.1f} ms")
     arrays = sum(times.values()) - times["teeth as Part.makeLine"]
+    record(f"comb arrays without tooth edges, {args.edges} edges", arrays * 1e3,
+           loop_time * 1e3, ARRAYS_TARGET)
     print(f"teeth as arrays, no Shape (adapter + fields + core) {arrays * 1e3:.1f} ms against the "
           f"OCC loop alone {loop_time * 1e3:.1f} ms: ratio {arrays / loop_time:.3f}")
 

@@ -32,6 +32,9 @@ SPANS = 10
 SLIDER_STEPS = 5
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULT = os.environ.get("FA_BENCH_RESULT", os.path.join(ROOT, "test-output", "bench-gui.json"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
+from table import record  # noqa: E402
+
 TARGETS = {"analyze": 0.5, "comb create": 0.5, "slider step": 0.1}   # seconds, issue 10
 
 
@@ -111,6 +114,8 @@ def run():
         document.recompute()
     times["source moved"] = timed(move, "source moved")
     rows = [(job, seconds, TARGETS.get(job)) for job, seconds in times.items()]
+    for job, seconds, target in rows:
+        record(f"GUI, {EDGES} edges: {job}", seconds, target=target, unit="s")
     print(f"\n{EDGES} edges of {SPANS} spans, {teeth} teeth")
     print(f"{'job':22s} {'seconds':>9s} {'target':>8s}")
     for job, seconds, target in rows:

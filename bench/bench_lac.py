@@ -26,6 +26,7 @@ from scipy.special import fresnel  # noqa: E402
 
 import freecad_aesthetic as fa  # noqa: E402
 from freecad_aesthetic.core import lac  # noqa: E402
+from table import record  # noqa: E402
 
 ALPHA = -1.0              # the clothoid
 SAMPLES = 401             # points the baseline approximates
@@ -190,6 +191,8 @@ def main():
     approximate_time, _ = best_time(lambda: Part.BSplineCurve().approximate(sampled),
                                     args.repeats)
     ratio = ours_time / base_time
+    record("lac_hermite(alpha = -1) vs pyclothoids + approximate", ours_time * 1e3,
+           base_time * 1e3, 0.5)
     print(f"times, best of {args.repeats}:")
     print(f"  fa.lac_hermite (solve + B-spline):       {ours_time * 1e3:8.2f} ms  (solve "
           f"{solve_time * 1e3:.2f} ms, B-spline and its check the rest)")

@@ -21,6 +21,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from freecad_aesthetic.core import tcubic  # noqa: E402
 from freecad_aesthetic.core.hermite import InfeasibleHermite  # noqa: E402
+from table import record  # noqa: E402
 
 SCORE_SLACK = 1e-9        # "worse" means worse by more than this (relative)
 
@@ -80,6 +81,9 @@ def main():
           f"{missing}")
     for found, reference, t0, t1 in worse[:5]:
         print(f"  score {found:.6g} vs {reference:.6g}  t0 {t0}  t1 {t1}")
+    record(f"T-cubic automatic mode: sets worse than brute force ({len(ours)})", len(worse),
+           target=0, unit="")
+    record("T-cubic automatic mode: median time", 1e3 * np.median(ours), target=100)
     print(f"time: median {1e3 * np.median(ours):.1f} ms (target <= 100), max "
           f"{1e3 * max(ours):.1f} ms; brute force median {1e3 * np.median(brute):.0f} ms; "
           f"ratio of medians {np.median(ours) / np.median(brute):.3f}")
