@@ -303,7 +303,9 @@ def _construct(segment, spans, parameter):
     for j in range(len(knots) - DEGREE - 1):
         span = min(np.searchsorted(t, knots[j], side="right") - 1, spans - 1)
         a, b = t[span], t[span + 1]
-        poles.append(_blossom(beziers[span], (knots[j + 1:j + DEGREE + 1] - a) / (b - a)))
+        with np.errstate(divide="ignore", invalid="ignore"):   # a span collapsed by rounding:
+            window = (knots[j + 1:j + DEGREE + 1] - a) / (b - a)   # nan poles, refused later
+        poles.append(_blossom(beziers[span], window))
     poles[0], poles[-1] = data.p0, data.p1
     return DEGREE, knots, np.array(poles)
 

@@ -529,7 +529,8 @@ def _bezier_curvature(poles, u):
     dd = np.diff(d, axis=0)
     d1 = 3 * ((1 - u) ** 2 * d[0] + 2 * u * (1 - u) * d[1] + u ** 2 * d[2])
     d2 = 6 * ((1 - u) * dd[0] + u * dd[1])
-    return np.linalg.norm(np.cross(d1, d2), axis=1) / np.linalg.norm(d1, axis=1) ** 3
+    with np.errstate(divide="ignore", invalid="ignore"):   # nan at a cusp: fails the check
+        return np.linalg.norm(np.cross(d1, d2), axis=1) / np.linalg.norm(d1, axis=1) ** 3
 
 
 def _check_family(a, c, zero_stretch=False):
