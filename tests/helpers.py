@@ -270,7 +270,8 @@ def bspline_specs(draw, defects=REGULAR + DEGENERATE, max_degree=7, max_spans=4)
 def run_fresh(script, tmp_path):
     """Run `script` in a fresh freecadcmd whose user profile (FREECAD_USER_HOME) holds only this
     workbench as an installed addon: FreeCAD restores Python objects only from the modules of
-    addons.  The script writes its findings as JSON to the path in RESULT."""
+    addons.  The script writes its findings as JSON to the path in RESULT; they are returned
+    with FreeCAD's output (stdout and stderr) under "output"."""
     home = tmp_path / "home"
     (home / "Mod").mkdir(parents=True)
     (home / "Mod" / "freecad-aesthetic").symlink_to(REPO)
@@ -280,7 +281,7 @@ def run_fresh(script, tmp_path):
     run = subprocess.run(["freecadcmd", str(path)], capture_output=True, text=True, timeout=120,
                          env=dict(os.environ, FREECAD_USER_HOME=str(home)))
     assert result.exists(), run.stdout[-3000:] + run.stderr[-3000:]
-    return json.loads(result.read_text())
+    return dict(json.loads(result.read_text()), output=run.stdout + run.stderr)
 
 
 def corpus_edges(name, kinds):

@@ -168,7 +168,7 @@ class CombTaskPanel:
 
     # -- the task dialog's buttons -----------------------------------------------------------
     def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # no int(): PySide6
 
     def accept(self):
         self.obj.recompute()           # the Shape of the live edit, in the same undo step

@@ -53,6 +53,18 @@ class FeatureProxy:
     def set_editor_modes(self, obj):
         """Make the properties that another one writes read-only in the editor."""
 
+    @staticmethod
+    def read_only_while(obj, rules):
+        """rules: ((switch, (names...)), ...): the named properties are read-only in the
+        editor while the switch property is set (a link, a flag).  Properties not there yet
+        are passed over: a file being restored adds them one by one, in its own order."""
+        present = set(obj.PropertiesList)
+        for switch, names in rules:
+            if switch in present:
+                for name in names:
+                    if name in present:
+                        obj.setEditorMode(name, 1 if getattr(obj, switch) else 0)
+
     def onDocumentRestored(self, obj):
         self.ensure_properties(obj)
 

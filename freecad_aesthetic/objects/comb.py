@@ -101,7 +101,7 @@ class CurvatureComb(FeatureProxy):
         super().__init__(obj)
 
     def set_editor_modes(self, obj):
-        obj.setEditorMode("Scale", 1 if obj.AutoScale else 0)
+        self.read_only_while(obj, (("AutoScale", ("Scale",)),))
 
     # -- FreeCAD's calls -------------------------------------------------------------------
     def onChanged(self, obj, prop):

@@ -80,11 +80,8 @@ class LACSegment(FeatureProxy):
 
     def set_editor_modes(self, obj):
         """The numbers a linked end writes are read-only in the editor."""
-        for link, names in (("StartEdge", ("Start", "StartTangent")),
-                            ("EndEdge", ("End", "EndTangent"))):
-            if link in obj.PropertiesList:
-                for name in names:
-                    obj.setEditorMode(name, 1 if getattr(obj, link) else 0)
+        self.read_only_while(obj, (("StartEdge", ("Start", "StartTangent")),
+                                   ("EndEdge", ("End", "EndTangent"))))
 
     def onChanged(self, obj, prop):
         if prop in ("StartEdge", "EndEdge"):

@@ -87,12 +87,8 @@ class TCubicSegment(FeatureProxy):
 
     def set_editor_modes(self, obj):
         """Numbers a link or the automatic mode writes are read-only in the editor."""
-        for link, names in (("StartEdge", ("Start", "StartTangent")),
-                            ("EndEdge", ("End", "EndTangent")), ("Auto", ("A", "C"))):
-            if link in obj.PropertiesList:
-                for name in names:
-                    if name in obj.PropertiesList:
-                        obj.setEditorMode(name, 1 if getattr(obj, link) else 0)
+        self.read_only_while(obj, (("StartEdge", ("Start", "StartTangent")),
+                                   ("EndEdge", ("End", "EndTangent")), ("Auto", ("A", "C"))))
 
     # -- FreeCAD's calls -------------------------------------------------------------------
     def onChanged(self, obj, prop):

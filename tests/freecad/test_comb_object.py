@@ -325,6 +325,8 @@ def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
         out["moved"] = [comb.isValid(), comb.Shape.BoundBox.ZMin, comb.Shape.BoundBox.ZMax]
         json.dump(out, open(RESULT, "w"))
         """, tmp_path)
+    assert "Traceback" not in found["output"] and "Error" not in found["output"], \
+        found["output"][-2000:]
     assert found["proxy"] == "CurvatureComb" and found["type"] == "CurvatureComb"
     assert found["mode"] == "Logarithmic"
     assert [found["teeth"], found["edges"]] == [saved["teeth"], saved["edges"]]

@@ -168,6 +168,8 @@ def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
                        "poles_before": [list(p) for p in before],
                        "end_after": list(edge.valueAt(edge.LastParameter))}}, out)
         """, tmp_path)
+    assert "Traceback" not in result["output"] and "Error" not in result["output"], \
+        result["output"][-2000:]          # e.g. a property read before it is restored
     assert result["type"] == "LACSegment" and result["valid"] and result["alpha"] == -1
     assert result["alpha_tolerance"] == 0.01
     assert sum(result["poles_before"], []) == pytest.approx(sum(poles, []), abs=1e-12)

@@ -214,6 +214,8 @@ def test_save_and_reopen_in_a_fresh_process(doc, tmp_path):
                        "end": list(seg.End), "poles_before": [list(p) for p in before],
                        "pole_after": list(seg.Shape.Edge1.Curve.getPole(4))}}, out)
         """, tmp_path)
+    assert "Traceback" not in result["output"] and "Error" not in result["output"], \
+        result["output"][-2000:]
     assert result["type"] == "TCubicSegment" and result["valid"]
     assert {"TargetAlpha", "UseTargetAlpha"} <= set(result["properties"])
     assert result["target"] == 0.5
