@@ -28,17 +28,27 @@ finite numbers (points within ±1e100); alpha, a, c: finite real numbers (not bo
 tolerance: None or a dict of position / curvature / alpha, positive.  A make_* call is one
 undo step (its own transaction unless one is open), and one that fails leaves nothing behind.
 
-Everything here runs headless; nothing imports the GUI.
+Everything here runs headless; nothing imports the GUI.  The geometry (numpy, scipy) is
+imported on first use, so that the package, and the workbench's GUI inside it, loads without
+scipy and can say what is missing.
 """
 from . import arguments
-from .core import CurvatureReport
-from .core import analyze_nurbs as _analyze_nurbs
-from .core.hermite import InfeasibleHermite
 
 __version__ = "0.1.0"
 __all__ = ["analyze", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "InfeasibleHermite"]
+
+
+def __getattr__(name):
+    """CurvatureReport and InfeasibleHermite, imported on first use (see above)."""
+    if name == "CurvatureReport":
+        from .core import CurvatureReport
+        return CurvatureReport
+    if name == "InfeasibleHermite":
+        from .core.hermite import InfeasibleHermite
+        return InfeasibleHermite
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def analyze(edge, name=None):
@@ -53,8 +63,9 @@ def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):
     (non-decreasing), poles (n, 2) or (n, 3), weights (n, positive; None: non-rational),
     normal (None, or the plane normal a planar curve's signed curvature refers to); see
     CurvatureReport.  No FreeCAD needed."""
+    from .core import analyze_nurbs as analyse
     where = "analyze_nurbs"
-    return _analyze_nurbs(
+    return analyse(
         arguments.whole(where, "degree", degree, 1),
         arguments.array(where, "knots", knots, "a sequence of finite numbers (flat knots)"),
         arguments.array(where, "poles", poles, "an (n, 2) or (n, 3) array of finite numbers"),

@@ -7,7 +7,6 @@ decreases), the colours the 3D overlay uses.  Each plot's lines go into a few co
 not one artist per piece, so that a selection of many edges still draws in a moment.
 """
 import numpy as np
-from matplotlib.collections import LineCollection
 
 from .core import CurvatureReport
 from .core.colours import aesthetic_colours
@@ -142,6 +141,13 @@ def _segments(x, y, piece, colours):
     return segments[keep], ((colours[:-1] + colours[1:]) / 2)[keep]
 
 
+def _lines(segments, **style):
+    """A matplotlib LineCollection (imported here: the module's constants and colours serve
+    the 3D overlay, which must not need matplotlib)."""
+    from matplotlib.collections import LineCollection
+    return LineCollection(segments, **style)
+
+
 def _add_painted(axes, parts):
     """parts: [(segments, colours)].  Two collections: a dark outline and the colours."""
     if not parts:
@@ -153,13 +159,13 @@ def _add_painted(axes, parts):
     apart = np.concatenate([segments, np.full((len(segments), 1, 2), np.nan)], axis=1)
     axes.plot(*apart.reshape(-1, 2).T, color=OUTLINE, linewidth=4.2, zorder=2,
               solid_capstyle="butt", scalex=False, scaley=False)
-    axes.add_collection(LineCollection(segments, colors=colours, linewidths=2.6, zorder=3))
+    axes.add_collection(_lines(segments, colors=colours, linewidths=2.6, zorder=3))
 
 
 def _add_dashed(axes, segments, label=None):
     if segments:
-        axes.add_collection(LineCollection(segments, colors="black", linewidths=1.0,
-                                           linestyles="--", zorder=4, label=label))
+        axes.add_collection(_lines(segments, colors="black", linewidths=1.0,
+                                   linestyles="--", zorder=4, label=label))
 
 
 # -- the three plots ---------------------------------------------------------------------------
@@ -170,8 +176,8 @@ def _draw_curvature(axes, reports, samples, colours, unit):
     jumps = [[(d.s, d.curvature_before), (d.s, d.curvature_after)]
              for r in reports for d in r.discontinuities]
     if jumps:
-        axes.add_collection(LineCollection(jumps, colors=[FEATURE_COLOURS["discontinuity"]],
-                                           linewidths=1.2, linestyles=":", zorder=3))
+        axes.add_collection(_lines(jumps, colors=[FEATURE_COLOURS["discontinuity"]],
+                                   linewidths=1.2, linestyles=":", zorder=3))
     marks = {kind: [] for kind in FEATURE_LABELS}
     for report in reports:
         for kind, points in feature_points(report).items():

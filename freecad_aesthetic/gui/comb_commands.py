@@ -5,6 +5,7 @@ import FreeCAD
 import FreeCADGui
 
 from .commands import ICONS, tell
+from .requirements import available
 
 
 def comb_sources(selection):
@@ -33,6 +34,8 @@ def comb_sources(selection):
 def create_comb():
     """A comb on the selected edges, in one transaction, and its task panel; returns the
     panel (None, with a message, when the selection has no edges)."""
+    if not available("Curvature comb", "numpy", "scipy"):
+        return None
     document = FreeCAD.ActiveDocument
     selection = FreeCADGui.Selection.getSelectionEx()
     if document is None or not selection:

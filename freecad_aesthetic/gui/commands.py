@@ -8,8 +8,6 @@ from PySide import QtGui
 import FreeCAD
 import FreeCADGui
 
-import freecad_aesthetic as fa
-from ..fc.adapter import container_placement, edges_of
 from . import overlay
 
 ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
@@ -28,6 +26,7 @@ def selected_edges(selection):
     """([(label, edge, placement)], [problem]) for a getSelectionEx() list: the picked edges
     of 3D-view selections, all edges of objects picked in the tree.  `placement` takes the
     object's shape to global coordinates (it differs from identity inside a Part or Body)."""
+    from ..fc.adapter import container_placement, edges_of
     edges, problems = [], []
     for item in selection:
         obj = item.Object
@@ -43,6 +42,10 @@ def selected_edges(selection):
 def analyze_selection():
     """Analyse the selected edges: summaries to the Report view, the plot panel, the overlay.
     Returns the reports."""
+    from .requirements import available
+    if not available("Analyze curvature", "numpy", "scipy"):
+        return []
+    import freecad_aesthetic as fa
     selection = FreeCADGui.Selection.getSelectionEx()
     if not selection:
         tell("Analyze curvature: nothing selected. Select edges in the 3D view or objects in "
@@ -83,9 +86,10 @@ def analyze_selection():
         tell("Analyze curvature: nothing to analyse. " + (problems[0] if problems else
              "The selection has no edges."), warning=True)
         return []
-    tell(f"Analyze curvature: drawing the plots of {len(reports)} edge(s)...")
-    from . import panel                     # matplotlib's Qt canvas only when needed
-    panel.show_analysis(reports)
+    if available("Analyze curvature: drawing the plots", "matplotlib"):
+        tell(f"Analyze curvature: drawing the plots of {len(reports)} edge(s)...")
+        from . import panel                 # matplotlib's Qt canvas only when needed
+        panel.show_analysis(reports)
     extrema = sum(len(r.extrema) for r in reports)
     inflections = sum(len(r.inflections) for r in reports)
     tell(f"Analyze curvature: {len(reports)} edge(s), {extrema} extremum(a), "

@@ -6,6 +6,7 @@ import FreeCAD
 import FreeCADGui
 
 from .commands import ICONS
+from .requirements import available
 from .tcubic_commands import SegmentViewProvider, segment_between_picked_ends
 
 SEGMENT_COLOUR = (0.15, 0.65, 0.3)    # apart from the black edges and the blue T-cubic
@@ -32,6 +33,8 @@ class CreateLACSegment:
 def create_segment():
     """The LAC segment between the selected ends, starting at START_ALPHA, and its task
     panel, or None."""
+    if not available("LAC segment", "numpy", "scipy"):
+        return None
     from .lac_panel import LACTaskPanel
     return segment_between_picked_ends(
         "LAC segment", "LACSegment", LACTaskPanel,

@@ -138,6 +138,7 @@ class LACTaskPanel(TCubicTaskPanel):
         self.message.setText(("<b>Feasible.</b> " if obj.Feasible else "<b>No segment:</b> ")
                              + obj.Status)
         self.range_label.setText(range_text(list(obj.AlphaRange)))
-        edge = obj.Shape.Edge1 if obj.Feasible and len(obj.Shape.Edges) == 1 else None
-        draw_lcg(self.axes, edge, obj.Alpha)
-        self.canvas.draw_idle()
+        if self.axes is not None:      # (None without matplotlib)
+            edge = obj.Shape.Edge1 if obj.Feasible and len(obj.Shape.Edges) == 1 else None
+            draw_lcg(self.axes, edge, obj.Alpha)
+            self.canvas.draw_idle()

@@ -17,8 +17,6 @@ from pivy import coin
 import FreeCAD
 import FreeCADGui
 
-from .. import plots
-
 OVERLAY_NAME = "AestheticAnalysis"
 LINE_WIDTH = 6.0
 OUTLINE_WIDTH = 3.0
@@ -32,6 +30,7 @@ MIN_SAMPLES_PER_SPAN = 16
 def build_overlay(analyses, step=None):
     """The overlay node for [(report, points)], `points(u)` giving the (n, 3) global points at
     the report's parameters u.  `step()`, if given, is called after each edge (progress)."""
+    from .. import plots       # (with the core: not needed to find or clear an overlay)
     root = coin.SoSeparator()
     root.setName(OVERLAY_NAME)
     pick = coin.SoPickStyle()
@@ -108,6 +107,7 @@ def _run_lengths(piece):
 
 
 def feature_markers(kind, positions, radius):
+    from .. import plots
     group = coin.SoAnnotation()      # drawn after the scene, over the curve and the shapes
     group.setName(kind)
     solid = coin.SoShapeHints()      # back-face culling: without a depth test the far side

@@ -5,9 +5,9 @@ import os
 import FreeCAD
 import FreeCADGui
 
-from ..fc.adapter import container_placement
 from .commands import ICONS, tell
 from .panel_viewprovider import PanelViewProvider
+from .requirements import available
 
 SEGMENT_COLOUR = (0.1, 0.45, 0.85)    # apart from the black edges it joins
 ENDS_TOLERANCE = 1e-7    # a picked vertex is an edge's end if this close (relative to the edge)
@@ -50,6 +50,8 @@ def picked_ends(selection):
         else:
             choices.append([(obj, name, which) for which in ("First", "Last")])
 
+    from ..fc.adapter import container_placement
+
     def point(end):     # global: the two picks may sit in different containers
         obj, name, which = end
         return container_placement(obj).multVec(edge_ends(obj.Shape.getElement(name))[which])
@@ -90,6 +92,8 @@ class CreateTCubicSegment:
 def create_segment():
     """The T-cubic segment between the selected ends (Auto first: the straightest segment;
     moving a slider in the panel takes over) and its task panel, or None."""
+    if not available("T-cubic segment", "numpy", "scipy"):
+        return None
     from .tcubic_panel import TCubicTaskPanel
     return segment_between_picked_ends(
         "T-cubic segment", "TCubicSegment", TCubicTaskPanel,
@@ -138,6 +142,8 @@ class ShowTCubicMaps:
 
 def show_maps_for_selection():
     """The maps for the selected TCubicSegment's (a, c) with it marked, else a = 1, c = 0."""
+    if not available("T-cubic maps", "numpy", "scipy", "matplotlib"):
+        return None
     from .tcubic_panel import show_maps
     for obj in FreeCADGui.Selection.getSelection():
         proxy = getattr(obj, "Proxy", None)

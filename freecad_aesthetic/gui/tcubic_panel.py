@@ -14,7 +14,6 @@ drawn over them; or (Curves) the curves themselves painted in those colours (fig
 import math
 
 import numpy as np
-from matplotlib.figure import Figure
 from PySide import QtCore, QtGui
 
 import FreeCAD
@@ -26,9 +25,15 @@ from ..core.colours import aesthetic_colours
 from ..core.hermite import hermite_data
 
 try:
-    from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
-except ImportError:      # matplotlib < 3.5
-    from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
+    from matplotlib.figure import Figure
+    try:
+        from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
+    except ImportError:      # matplotlib < 3.5
+        from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
+except ImportError:          # no matplotlib: the segment panels work without their plot
+    Figure = FigureCanvasQTAgg = None
+NO_PLOT = ("(The plot needs the Python package matplotlib: install it with the Addon Manager "
+           "or pip.)")
 
 A_RANGE = (0.05, 20.0)         # the a slider is logarithmic over it; both ranges hold
 C_RANGE = (-5.0, 5.0)          # what the automatic mode finds (core tcubic A_SEARCH, C_SEARCH)
@@ -266,11 +271,15 @@ class TCubicTaskPanel:
         lamp_row.addWidget(self.lamp, 0, QtCore.Qt.AlignTop)
         lamp_row.addWidget(self.message, 1)
         layout.addLayout(lamp_row)
-        self.figure = Figure(figsize=(4.2, 3.4), constrained_layout=True)
-        self.canvas = FigureCanvasQTAgg(self.figure)
-        self.canvas.setMinimumSize(300, 260)
-        self.axes = self.figure.add_subplot(111)
-        layout.addWidget(self.canvas, 1)
+        if Figure is None:
+            self.figure = self.canvas = self.axes = None
+            layout.addWidget(QtGui.QLabel(NO_PLOT))
+        else:
+            self.figure = Figure(figsize=(4.2, 3.4), constrained_layout=True)
+            self.canvas = FigureCanvasQTAgg(self.figure)
+            self.canvas.setMinimumSize(300, 260)
+            self.axes = self.figure.add_subplot(111)
+            layout.addWidget(self.canvas, 1)
         self._timer = QtCore.QTimer(self.form)
         self._timer.setSingleShot(True)
         self._timer.setInterval(PREVIEW_DELAY_MS)
@@ -290,6 +299,8 @@ class TCubicTaskPanel:
         self.lamp.setToolTip("feasible" if obj.Feasible else "no segment")
         self.message.setText(("<b>Feasible.</b> " if obj.Feasible else "<b>No segment:</b> ")
                              + obj.Status)
+        if self.axes is None:
+            return
         if obj.A > 0:
             draw_region(self.axes, obj.A, obj.C, tangent_intersection(obj), obj.Feasible)
         else:                     # typed into the property editor: no family, no region

@@ -19,9 +19,9 @@ SCRIPT = os.path.join(HERE, "gui_analyze.py")
 TIMEOUT = 240
 
 
-def run_gui_script(script, tmp_path_factory):
-    """Runs a GUI script (tests/gui/gui_*.py) in FreeCAD under Xvfb; its JSON result, with
-    FreeCAD's output and exit code added."""
+def run_gui_script(script, tmp_path_factory, env=None):
+    """Runs a GUI script (tests/gui/gui_*.py) in FreeCAD under Xvfb (with `env` added to the
+    environment); its JSON result, with FreeCAD's output and exit code added."""
     missing = [tool for tool in ("xvfb-run", "freecad") if shutil.which(tool) is None]
     assert not missing, f"the GUI test needs {' and '.join(missing)} on PATH"
     home = tmp_path_factory.mktemp("freecad-home")
@@ -30,7 +30,7 @@ def run_gui_script(script, tmp_path_factory):
     result = home / "result.json"
     env = dict(os.environ, FREECAD_USER_HOME=str(home), FREECAD_USER_DATA=str(home),
                FREECAD_USER_TEMP=str(home), FA_GUI_RESULT=str(result),
-               QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox")
+               QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox", **(env or {}))
     command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", script]
     # A session of its own: on a timeout the whole group (xvfb-run, Xvfb, FreeCAD) goes.
     process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE,
