@@ -250,6 +250,27 @@ class CurvatureReport:
             values.setflags(write=False)
         return sample
 
+    def curvature_range(self):
+        """(lowest, highest) curvature over the curve, exactly: kappa is monotone between
+        the features, so its extremes are among its values at the ends, the extrema, the
+        inflections (0) and both sides of each jump."""
+        lo, hi = self.field.domain
+        ends = self.field.curvature(self.field.to_span_space(np.array([lo, hi])))
+        values = [*ends.tolist(), *(e.curvature for e in self.extrema),
+                  *(0.0 for _ in self.inflections),
+                  *(k for d in self.discontinuities
+                    for k in (d.curvature_before, d.curvature_after))]
+        return float(min(values)), float(max(values))
+
+    def digest(self):
+        """One line: the name, the feature counts and the curvature range (for many edges at
+        once, where `summary` would be pages)."""
+        lo, hi = self.curvature_range()
+        verdict = "monotone" if self.is_monotone else "NOT monotone"
+        return (f"{self.name or 'curve'}: {verdict}, {len(self.extrema)} extremum(a), "
+                f"{len(self.inflections)} inflection(s), {len(self.discontinuities)} "
+                f"jump(s), curvature {lo:.4g} .. {hi:.4g}, length {self.length:.6g}")
+
     def summary(self):
         """The analysis as text (made once: the Report view and the panel both show it)."""
         if "_summary" not in self.__dict__:
@@ -273,10 +294,7 @@ class CurvatureReport:
                          + (f", with {len(self.discontinuities)} corner(s)"
                             if self.discontinuities else ""))
         else:
-            # kappa is monotone on each piece (signed too: pieces end at inflections), so
-            # its range is that of the pieces' ends.
-            ends = [k for p in self.pieces for k in (p.curvature0, p.curvature1)]
-            lines.append(f"  curvature from {np.nanmin(ends):.6g} to {np.nanmax(ends):.6g}")
+            lines.append("  curvature from {:.6g} to {:.6g}".format(*self.curvature_range()))
             verdict = "monotone" if self.is_monotone else "NOT monotone"
             lines.append(f"  curvature is {verdict}: {len(self.extrema)} extremum(a), "
                          f"{len(self.inflections)} inflection(s), "

@@ -2,9 +2,9 @@
 
 Every change sets the comb's property and recomputes it at once, live (`live_edit`: the view
 provider draws the comb's arrays; the Shape with its OCC edges waits).  OK builds the Shape
-and keeps the changes; Cancel puts back the settings the comb had when the panel opened.  The panel closes the document's
-transaction: opened by the command (the comb and the panel's changes are one undo step) or
-by the panel itself when it edits an existing comb.
+and keeps the changes; Cancel puts back the settings the comb had when the panel opened.
+The panel closes the document's transaction: opened by the command (the comb and the panel's
+changes are one undo step) or by the panel itself when it edits an existing comb.
 """
 from PySide import QtCore, QtGui
 

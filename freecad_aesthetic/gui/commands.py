@@ -13,6 +13,7 @@ from . import overlay
 ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
     __file__)))), "resources", "icons")
 STATUS_SECONDS = 10
+FULL_SUMMARIES = 8         # more edges analysed at once get one line each
 PROGRESS_SECONDS = 0.1     # repaints while analysing: often enough to look alive, no more
 
 
@@ -73,13 +74,14 @@ def analyze_selection():
             else:
                 reports.append(report)
                 drawn.append((report, _placed_points(report, placement)))
-                FreeCAD.Console.PrintMessage(report.summary() + "\n")
             step()
         view = FreeCADGui.ActiveDocument.ActiveView
         if reports and hasattr(view, "getSceneGraph"):   # not a drawing or spreadsheet view
             overlay.show(view, overlay.build_overlay(drawn, step))
     finally:
         progress.stop()
+    if reports:
+        FreeCAD.Console.PrintMessage(report_text(reports) + "\n")
     for problem in problems:
         FreeCAD.Console.PrintWarning(f"Analyze curvature: {problem}\n")
     if not reports:
@@ -96,6 +98,16 @@ def analyze_selection():
          f"{inflections} inflection(s)" + (f"; {len(problems)} skipped (see the Report "
                                            "view)" if problems else ""), warning=bool(problems))
     return reports
+
+
+def report_text(reports):
+    """Every report's summary, or for more than FULL_SUMMARIES edges one line each (pages of
+    summaries would bury the Report view; fa.analyze(edge).summary() gives one edge's)."""
+    if len(reports) <= FULL_SUMMARIES:
+        return "\n\n".join(r.summary() for r in reports)
+    return "\n".join([f"Curvature analysis of {len(reports)} edges (one line each; "
+                       "fa.analyze(edge).summary() for the details of one):"]
+                      + ["  " + r.digest() for r in reports])
 
 
 def _placed_points(report, placement):

@@ -9,6 +9,7 @@ from PySide import QtCore, QtGui
 import FreeCADGui
 
 from .. import plots
+from .commands import report_text
 
 try:
     from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
@@ -74,7 +75,7 @@ class AnalysisPanel(QtGui.QDockWidget):
 
     def show_reports(self, reports):
         self.reports = list(reports)
-        self.summary.setPlainText("\n\n".join(r.summary() for r in self.reports))
+        self.summary.setPlainText(report_text(self.reports))
         self.redraw()
 
     def redraw(self):

@@ -261,3 +261,20 @@ def test_coincident_end_poles_add_no_ghost_extremum():
     assert [(e.kind, e.u) for e in report.extrema] == [
         ("max", pytest.approx((25 - math.sqrt(65)) / 40, abs=1e-9)),
         ("min", pytest.approx((25 + math.sqrt(65)) / 40, abs=1e-9))]
+
+
+def test_curvature_range_and_digest_against_dense_samples():
+    """curvature_range is exact (kappa is monotone between features): dense samples stay
+    inside it and reach both ends of it; the digest line says the same counts."""
+    x = np.linspace(0, 10, 12)
+    knots = np.concatenate([[0] * 4, np.arange(1, 9), [9] * 4])
+    report = CurvatureReport(NurbsCurve(3, knots, np.column_stack([x, np.sin(x)])))
+    assert len(report.extrema) >= 3 and report.inflections
+    lo, hi = report.curvature_range()
+    u = np.linspace(*report.domain, 20001)
+    kappa = report.curvature(u)
+    assert lo <= kappa.min() + 1e-12 * abs(lo) and kappa.max() <= hi + 1e-12 * abs(hi)
+    assert kappa.min() == pytest.approx(lo, rel=1e-6) and kappa.max() == pytest.approx(hi, rel=1e-6)
+    line = report.digest()
+    assert f"{len(report.extrema)} extremum(a), {len(report.inflections)} inflection(s)" in line
+    assert "\n" not in line
