@@ -2,7 +2,8 @@
 
 Every change sets the comb's property and recomputes it at once, live (`live_edit`: the view
 provider draws the comb's arrays; the Shape with its OCC edges waits).  OK builds the Shape
-and keeps the changes; Cancel puts back the settings the comb had when the panel opened.
+and keeps the changes; Cancel puts back the settings the comb had when the panel opened, or
+removes the comb the command has just made.
 The panel closes the document's transaction: opened by the command (the comb and the panel's
 changes are one undo step) or by the panel itself when it edits an existing comb.
 """
@@ -177,13 +178,15 @@ class CombTaskPanel:
         return True
 
     def reject(self):
+        if self.created:      # Cancel of a creation leaves nothing (Draft's, PartDesign's way)
+            self.document.abortTransaction()
+            FreeCADGui.Control.closeDialog()
+            return True
         for name, value in self.saved.items():
             if getattr(self.obj, name) != value:
                 setattr(self.obj, name, value)
         self.obj.recompute()
-        # The command's transaction holds the comb: it stays, with its first settings.
-        (self.document.commitTransaction if self.created else
-         self.document.abortTransaction)()
+        self.document.abortTransaction()
         self._close()
         return True
 

@@ -347,7 +347,7 @@ def run():
           f"{undo_before} -> {document.UndoCount}")
     check("edit, Cancel: the Shape is back", scale_error(comb, edge) < SCALE_RTOL)
 
-    # A whole object picked in the tree; Cancel keeps the new comb with its first settings.
+    # A whole object picked in the tree; Cancel of the new comb leaves nothing behind.
     ga.select(document, wavy)
     FreeCADGui.runCommand(COMB)
     settle(1.0)
@@ -362,9 +362,10 @@ def run():
         ok = ok and second[0].Mode == "Radius"
         task_button(QtGui.QDialogButtonBox.Cancel).click()
         settle(0.5)
-    check("tree pick: all edges; Cancel keeps the comb, settings back",
-          ok and second[0].Mode == "Curvature" and not FreeCADGui.Control.activeDialog()
-          and scale_error(second[0], edge) < SCALE_RTOL, second and second[0].Sources)
+    check("tree pick: all edges; Cancel removes the new comb",
+          ok and [o for o in combs(document) if o is not comb] == []
+          and not FreeCADGui.Control.activeDialog() and comb.isValid(),
+          [o.Name for o in combs(document)])
 
     # Saved and opened again: drawn from the restored Shape and data.
     path = os.path.join(ga.OUTPUT, "gui-comb.FCStd")
