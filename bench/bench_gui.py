@@ -99,7 +99,15 @@ def run():
     times["comb create"] = timed(lambda: made.append(create_comb()), "comb create")
     panel = made[0]
     slider = panel.slider
-    steps = [timed(lambda p=p: slider.setValue(p), "slider step") for p in
+    def slider_step(position):
+        """One step, to the redrawn comb: the panel waits for the slider to pause (its
+        debounce delay, included here) before it recomputes."""
+        slider.setValue(position)
+        while panel._slider_timer.isActive():
+            QtGui.QApplication.processEvents()
+            time.sleep(0.002)
+
+    steps = [timed(lambda p=p: slider_step(p), "slider step") for p in
              range(50, 50 * (SLIDER_STEPS + 1), 50)]
     times["slider step"] = sum(steps) / len(steps)
     times["slider step (worst)"] = max(steps)

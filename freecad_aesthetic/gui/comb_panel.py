@@ -17,6 +17,7 @@ SETTING_NAMES = [name for _, name, _, _, _ in SETTINGS if name != "Sources"]
 SLIDER_STEPS = 1000        # the scale slider spans SLIDER_DECADES around the scale it starts
 SLIDER_DECADES = 1.0       # from: 10x shorter to 10x longer teeth
 SCALE_DECIMALS = 6
+SLIDER_DELAY_MS = 40       # a dragged slider recomputes once per pause, not per pixel
 LEGEND = ("<b>Colour</b>: hue from α (blue α → −∞, green, red α → +∞); light where |κ| "
           "increases, saturated where it decreases; grey where undefined.<br><b>Marks</b>: "
           "black ● max |κ|, black ■ min |κ|, magenta ● inflection.")
@@ -80,6 +81,11 @@ class CombTaskPanel:
         self.auto.toggled.connect(self._auto_changed)
         self.scale.valueChanged.connect(self._scale_typed)
         self.slider.valueChanged.connect(self._slider_moved)
+        self._pending_scale = None
+        self._slider_timer = QtCore.QTimer(self.form)
+        self._slider_timer.setSingleShot(True)
+        self._slider_timer.setInterval(SLIDER_DELAY_MS)
+        self._slider_timer.timeout.connect(self._apply_pending_scale)
         self.mode.currentTextChanged.connect(lambda text: self._apply("Mode", text))
         self.flip.toggled.connect(
             lambda on: self._apply("Side", "Concave" if on else "Convex"))
@@ -150,11 +156,19 @@ class CombTaskPanel:
         self._restart_slider()
 
     def _slider_moved(self, position):
-        value = self.slider_origin * 10 ** (SLIDER_DECADES * position / SLIDER_STEPS)
+        """The spin box follows at once; the comb once the slider pauses."""
+        self._pending_scale = self.slider_origin * 10 ** (SLIDER_DECADES * position
+                                                          / SLIDER_STEPS)
         self.scale.blockSignals(True)
-        self.scale.setValue(value)
+        self.scale.setValue(self._pending_scale)
         self.scale.blockSignals(False)
-        self._manual_scale(value)
+        self._slider_timer.start()
+
+    def _apply_pending_scale(self):
+        self._slider_timer.stop()
+        if self._pending_scale is not None:
+            value, self._pending_scale = self._pending_scale, None
+            self._manual_scale(value)
 
     def _restart_slider(self):
         """The slider starts again from the current scale, at its middle."""
@@ -172,12 +186,14 @@ class CombTaskPanel:
         return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # no int(): PySide6
 
     def accept(self):
+        self._apply_pending_scale()
         self.obj.recompute()           # the Shape of the live edit, in the same undo step
         self.document.commitTransaction()
         self._close()
         return True
 
     def reject(self):
+        self._slider_timer.stop()
         if self.created:      # Cancel of a creation leaves nothing (Draft's, PartDesign's way)
             self.document.abortTransaction()
             FreeCADGui.Control.closeDialog()
