@@ -89,6 +89,11 @@ def run():
         settled()
 
     times = {}
+    # Warm-up on one edge: the first command of a session imports the geometry and
+    # matplotlib (about a second), which the timings below leave out.
+    FreeCADGui.Selection.addSelection(source, ["Edge1"])
+    FreeCADGui.runCommand("Aesthetic_AnalyzeCurvature")
+    FreeCADGui.runCommand("Aesthetic_ClearAnalysis")
     pick()
     times["analyze"] = timed(lambda: FreeCADGui.runCommand("Aesthetic_AnalyzeCurvature"),
                              "analyze")
@@ -103,7 +108,7 @@ def run():
         """One step, to the redrawn comb: the panel waits for the slider to pause (its
         debounce delay, included here) before it recomputes."""
         slider.setValue(position)
-        while panel._slider_timer.isActive():
+        while getattr(panel, "_slider_timer", None) and panel._slider_timer.isActive():
             QtGui.QApplication.processEvents()
             time.sleep(0.002)
 
