@@ -10,7 +10,7 @@
   <icon>resources/icons/AestheticWorkbench.svg</icon>
   <depend type="python">numpy</depend>
   <depend type="python">scipy</depend>
-  <depend type="python">matplotlib</depend>
+  <depend type="python" optional="true">matplotlib</depend>
   <content>
     <workbench>
       <name>Aesthetic Curves</name>
