@@ -149,7 +149,7 @@ def show_maps_for_selection():
         proxy = getattr(obj, "Proxy", None)
         if getattr(proxy, "Type", None) == "TCubicSegment":
             segment = tuple(obj.TRange) if obj.Feasible and len(obj.TRange) == 2 else None
-            return show_maps(obj.A, obj.C, segment)
+            return show_maps(obj.Stretch, obj.Shear, segment)
     return show_maps()
 
 

@@ -253,7 +253,7 @@ class TCubicTaskPanel:
         obj = self.obj
         obj.Auto = self.auto.isChecked()
         if not obj.Auto:
-            obj.A, obj.C = self.a_box.value(), self.c_box.value()
+            obj.Stretch, obj.Shear = self.a_box.value(), self.c_box.value()
         obj.ReverseStart = self.reverse_start.isChecked()
         obj.ReverseEnd = self.reverse_end.isChecked()
         self.document.recompute()
@@ -287,9 +287,9 @@ class TCubicTaskPanel:
 
     def _show_object(self):
         obj = self.obj
-        for widget, value in ((self.a_box, obj.A), (self.c_box, obj.C),
-                              (self.a_slider, _a_to_slider(obj.A)),
-                              (self.c_slider, _c_to_slider(obj.C)),
+        for widget, value in ((self.a_box, obj.Stretch), (self.c_box, obj.Shear),
+                              (self.a_slider, _a_to_slider(obj.Stretch)),
+                              (self.c_slider, _c_to_slider(obj.Shear)),
                               (self.auto, obj.Auto),
                               (self.reverse_start, obj.ReverseStart),
                               (self.reverse_end, obj.ReverseEnd)):
@@ -301,8 +301,8 @@ class TCubicTaskPanel:
                              + obj.Status)
         if self.axes is None:
             return
-        if obj.A > 0:
-            draw_region(self.axes, obj.A, obj.C, tangent_intersection(obj), obj.Feasible)
+        if obj.Stretch > 0:
+            draw_region(self.axes, obj.Stretch, obj.Shear, tangent_intersection(obj), obj.Feasible)
         else:                     # typed into the property editor: no family, no region
             self.axes.clear()
             self.axes.set_title("no region: the stretch a must be > 0", fontsize=9)

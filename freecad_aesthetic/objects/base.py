@@ -19,11 +19,13 @@ class FeatureProxy:
     """Base of a Part::FeaturePython proxy.
 
     Subclasses set TYPE, SETTINGS ((type, name, group, tool tip, default) rows) and RESULTS
-    ((type, name, group, tool tip) rows, read-only outputs), and may override
-    set_editor_modes."""
+    ((type, name, group, tool tip) rows, read-only outputs), RENAMED ((old name, new name)
+    rows: a file saved with the old property gets the new one with its value), and may
+    override set_editor_modes."""
     TYPE = ""
     SETTINGS = ()
     RESULTS = ()
+    RENAMED = ()
 
     def __init__(self, obj):
         obj.Proxy = self
@@ -48,6 +50,10 @@ class FeatureProxy:
             if name not in present:
                 obj.addProperty(kind, name, group, QT_TRANSLATE_NOOP("App::Property", tip),
                                 READ_ONLY_OUTPUT)
+        for old, new in self.RENAMED:
+            if old in present:
+                setattr(obj, new, getattr(obj, old))
+                obj.removeProperty(old)
         self.set_editor_modes(obj)
 
     def set_editor_modes(self, obj):

@@ -57,12 +57,12 @@ SETTINGS = (
     ("App::PropertyVector", "EndTangent", "End",
      "Tangent direction at the end; its length is ignored", FreeCAD.Vector(1, -0.3, 0)),
     ("App::PropertyBool", "Auto", "T-cubic",
-     "Search the stretch A and shear C for the straightest logarithmic curvature graph (or "
+     "Search the Stretch and Shear for the straightest logarithmic curvature graph (or "
      "the alpha closest to TargetAlpha) and write them", False),
-    ("App::PropertyFloat", "A", "T-cubic",
+    ("App::PropertyFloat", "Stretch", "T-cubic",
      "Stretch a > 0 of the T-cubic x = 3t^2 - 9, y = -t^3 + 3t (X = a x); largest region of "
      "existence at sqrt(6)/3 = 0.816", 1.0),
-    ("App::PropertyFloat", "C", "T-cubic", "Shear c (Y = c x + y)", 0.0),
+    ("App::PropertyFloat", "Shear", "T-cubic", "Shear c (Y = c x + y)", 0.0),
     ("App::PropertyBool", "UseTargetAlpha", "T-cubic",
      "Choose the solution (and, with Auto, a and c) whose alpha is closest to TargetAlpha, "
      "instead of the smallest spread of alpha", False),
@@ -84,11 +84,14 @@ RESULTS = (
 class TCubicSegment(FeatureProxy):
     """Proxy of a Part::FeaturePython G1 Hermite T-cubic segment."""
     TYPE, SETTINGS, RESULTS = "TCubicSegment", SETTINGS, RESULTS
+    # A and C before: the expression parser reads those names as ampere and coulomb, so they
+    # could take no expression and be referenced by none.
+    RENAMED = (("A", "Stretch"), ("C", "Shear"))
 
     def set_editor_modes(self, obj):
         """Numbers a link or the automatic mode writes are read-only in the editor."""
         self.read_only_while(obj, (("StartEdge", ("Start", "StartTangent")),
-                                   ("EndEdge", ("End", "EndTangent")), ("Auto", ("A", "C"))))
+                                   ("EndEdge", ("End", "EndTangent")), ("Auto", ("Stretch", "Shear"))))
 
     # -- FreeCAD's calls -------------------------------------------------------------------
     def onChanged(self, obj, prop):
@@ -112,14 +115,14 @@ class TCubicSegment(FeatureProxy):
         else:
             obj.End, obj.EndTangent = end, end_tangent
         alpha = obj.TargetAlpha if obj.UseTargetAlpha else None
-        family = {"a": None, "c": None} if obj.Auto else {"a": obj.A, "c": obj.C}
+        family = {"a": None, "c": None} if obj.Auto else {"a": obj.Stretch, "c": obj.Shear}
         try:
             seg = tcubic_hermite(start, start_tangent, end, end_tangent, alpha=alpha, **family)
         except ValueError as error:      # InfeasibleHermite included
             kind = "infeasible" if isinstance(error, InfeasibleHermite) else "bad data"
             self._fail(obj, f"{kind}: {error}")
         if obj.Auto:
-            obj.A, obj.C = seg.a, seg.c
+            obj.Stretch, obj.Shear = seg.a, seg.c
         obj.TRange, obj.AlphaRange = list(seg.t_range), list(seg.alpha_range)
         obj.Solutions = len(seg.solutions)
         obj.Feasible = True
@@ -207,7 +210,7 @@ def make_tcubic_segment(start, end, *, start_tangent=None, end_tangent=None, a=1
         obj = add_segment(document, name, TCubicSegment,
                           ("..gui.tcubic_commands", "ViewProviderTCubicSegment"))
         set_ends(obj, ends)
-        obj.A, obj.C, obj.Auto = a, c, auto
+        obj.Stretch, obj.Shear, obj.Auto = a, c, auto
         obj.UseTargetAlpha = alpha is not None
         if alpha is not None:
             obj.TargetAlpha = alpha

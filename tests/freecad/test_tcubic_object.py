@@ -45,7 +45,7 @@ def assert_meets(obj, p0, t0, p1, t1):
     report = fa.analyze(edge)
     assert report.is_monotone and not report.extrema and not report.inflections
     occ = sorted(abs(edge.curvatureAt(u)) for u in (first, last))
-    closed = sorted(closed_form_kappa(t, obj.A, obj.C) for t in obj.TRange)
+    closed = sorted(closed_form_kappa(t, obj.Stretch, obj.Shear) for t in obj.TRange)
     assert occ[0] / occ[1] == pytest.approx(closed[0] / closed[1], rel=1e-9)
 
 
@@ -167,7 +167,7 @@ def test_outside_the_region_for_this_a(doc):
     obj = make_tcubic_segment(V(0, 0, 0), V(1, 0, 0), start_tangent=V(0.3, 0.55, 0),
                               end_tangent=V(0.7, -0.55, 0), a=1.0)
     assert not obj.isValid() and "outside the region" in obj.Status
-    obj.A = math.sqrt(6) / 3
+    obj.Stretch = math.sqrt(6) / 3
     doc.recompute()
     assert_meets(obj, V(0, 0, 0), V(0.3, 0.55, 0), V(1, 0, 0), V(0.7, -0.55, 0))
 
@@ -187,7 +187,7 @@ def test_auto_writes_a_and_c(doc):
     data = V(0, 0, 0), V(1, 1, 0), V(1, 0, 0), V(1, -0.3, 0)
     obj = make_tcubic_segment(data[0], data[2], start_tangent=data[1], end_tangent=data[3],
                               auto=True)
-    assert obj.A != 1.0 and obj.getEditorMode("A") == ["ReadOnly"]
+    assert obj.Stretch != 1.0 and obj.getEditorMode("Stretch") == ["ReadOnly"]
     assert_meets(obj, *data)
 
 
@@ -244,3 +244,53 @@ def test_deleted_source_keeps_the_last_data(doc):
     doc.recompute()
     assert not obj.EndEdge and obj.getEditorMode("End") == []
     assert_meets(obj, V(0, 0, 0), V(1, 1, 0), V(10, 0, 0), V(1, -0.3, 0))
+
+
+def test_stretch_and_shear_take_expressions_and_old_files_are_upgraded(doc, tmp_path):
+    """Stretch and Shear were A and C, which the expression parser read as ampere and
+    coulomb: no expression on them, no reference to them.  A file saved with A and C opens
+    with their values in Stretch and Shear; expressions on and to them survive saving."""
+    ends = (V(0, 0, 0), V(10, 0, 0))
+    tangents = {"start_tangent": V(1, 1, 0), "end_tangent": V(1, -0.3, 0)}
+    old = make_tcubic_segment(*ends, **tangents, a=0.9, c=0.1, name="Old")
+    for name, value in (("A", 0.9), ("C", 0.1)):       # as an older version saved it
+        old.addProperty("App::PropertyFloat", name, "T-cubic")
+        setattr(old, name, value)
+    old.removeProperty("Stretch")
+    old.removeProperty("Shear")
+    follower = make_tcubic_segment(*ends, **tangents, name="Follower")
+    path, again = str(tmp_path / "old.FCStd"), str(tmp_path / "again.FCStd")
+    doc.saveAs(path)
+    result = run_fresh(f"""
+        import json
+        import FreeCAD
+        doc = FreeCAD.openDocument({path!r})
+        old, follower = doc.getObject("Old"), doc.getObject("Follower")
+        upgraded = {{"properties": old.PropertiesList, "stretch": old.Stretch,
+                    "shear": old.Shear, "valid": old.isValid()}}
+        old.setExpression("Shear", "0.05 * 3")
+        follower.setExpression("Stretch", "Old.Stretch")
+        doc.recompute()
+        doc.saveAs({again!r})
+        FreeCAD.closeDocument(doc.Name)
+        doc = FreeCAD.openDocument({again!r})
+        old, follower = doc.getObject("Old"), doc.getObject("Follower")
+        old.Stretch = 0.85
+        doc.recompute()
+        reopened = {{"shear": old.Shear, "follower": follower.Stretch,
+                    "expressions": [list(e) for e in old.ExpressionEngine
+                                    + follower.ExpressionEngine],
+                    "valid": old.isValid() and follower.isValid()}}
+        with open(RESULT, "w") as out:
+            json.dump({{"upgraded": upgraded, "reopened": reopened}}, out)
+        """, tmp_path)
+    assert "Traceback" not in result["output"] and "Error" not in result["output"], \
+        result["output"][-2000:]
+    upgraded, reopened = result["upgraded"], result["reopened"]
+    assert {"Stretch", "Shear"} <= set(upgraded["properties"])
+    assert not {"A", "C"} & set(upgraded["properties"])
+    assert upgraded["stretch"] == 0.9 and upgraded["shear"] == 0.1 and upgraded["valid"]
+    assert reopened["shear"] == pytest.approx(0.15, abs=1e-15)
+    assert reopened["follower"] == 0.85          # follows Old.Stretch after the reopen
+    assert reopened["expressions"] == [["Shear", "0.05 * 3"], ["Stretch", "Old.Stretch"]]
+    assert reopened["valid"]

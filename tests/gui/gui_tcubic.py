@@ -109,7 +109,7 @@ def run():
           and form.isVisible() and QtGui.QApplication.activeModalWidget() is None)
     check("auto segment meets the edges' G1 data", obj.Auto and obj.isValid()
           and g1_error(obj, p0, t0, p1, t1) < G1_RTOL,
-          f"a = {obj.A:.4g}, c = {obj.C:.4g}, error {g1_error(obj, p0, t0, p1, t1):.3g}")
+          f"a = {obj.Stretch:.4g}, c = {obj.Shear:.4g}, error {g1_error(obj, p0, t0, p1, t1):.3g}")
     check("segment shown with the icon", obj.ViewObject.DisplayMode == "Flat Lines"
           and obj.ViewObject.Visibility and obj.ViewObject.Proxy.getIcon().endswith(
               "AestheticTCubic.svg"), obj.ViewObject.DisplayMode)
@@ -153,12 +153,12 @@ def run():
     a_slider.setValue(tcubic_panel._a_to_slider(0.9))
     settle(0.6)
     check("a slider: Auto off, A follows the spin box", not obj.Auto
-          and abs(obj.A - a_box.value()) < 1e-12 and abs(obj.A - 0.9) < 0.01,
-          f"A = {obj.A}, box {a_box.value()}")
+          and abs(obj.Stretch - a_box.value()) < 1e-12 and abs(obj.Stretch - 0.9) < 0.01,
+          f"A = {obj.Stretch}, box {a_box.value()}")
     check("a slider: the shape follows and meets the data", obj.isValid()
           and obj.Shape.Edge1.Curve.getPoles() != poles_before
           and g1_error(obj, p0, t0, p1, t1) < G1_RTOL, g1_error(obj, p0, t0, p1, t1))
-    check("a slider: the plot follows", f"a = {obj.A:.3g}" in axes.get_title(), axes.get_title())
+    check("a slider: the plot follows", f"a = {obj.Stretch:.3g}" in axes.get_title(), axes.get_title())
     check("panel screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic.png"])
           and all(os.path.getsize(p) > 50000 for p in SCREENSHOTS["screenshot-tcubic.png"]))
     a_slider.setValue(tcubic_panel._a_to_slider(1.2))
@@ -187,7 +187,7 @@ def run():
     check("region at a = 1, c = 0: eq. (8)'s lobes whole (p from -1/2 to 3/2)",
           axes.get_xlim()[0] < -0.5 and axes.get_xlim()[1] > 1.5
           and outlines[:, 0].min() < -0.49 and outlines[:, 0].max() > 1.49,
-          (axes.get_xlim(), outlines.min(0), outlines.max(0), obj.A, obj.C))
+          (axes.get_xlim(), outlines.min(0), outlines.max(0), obj.Stretch, obj.Shear))
     c_box.setValue(c_before)
     a_slider.setValue(tcubic_panel._a_to_slider(0.9))
     settle(0.6)
@@ -211,7 +211,7 @@ def run():
     document.recompute()
     settle(0.2)
     obj = segments(document)[0] if segments(document) else None
-    check("redo brings it back", obj is not None and abs(obj.A - 0.9) < 0.01)
+    check("redo brings it back", obj is not None and abs(obj.Stretch - 0.9) < 0.01)
 
     # Double click: the panel again; Cancel restores the values.
     obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
@@ -219,15 +219,15 @@ def run():
     form = window().findChild(QtGui.QWidget, "AestheticTCubicPanel")
     check("double click opens the panel", FreeCADGui.Control.activeDialog()
           and form is not None and form.isVisible())
-    a_before = obj.A
+    a_before = obj.Stretch
     form.findChildren(QtGui.QSlider)[0].setValue(tcubic_panel._a_to_slider(0.82))
     settle(0.6)
-    changed = abs(obj.A - 0.82) < 0.01
+    changed = abs(obj.Stretch - 0.82) < 0.01
     task_button(QtGui.QDialogButtonBox.Cancel).click()
     settle(0.5)
-    check("edit, Cancel: the values come back", changed and obj.A == a_before
+    check("edit, Cancel: the values come back", changed and obj.Stretch == a_before
           and not FreeCADGui.Control.activeDialog()
-          and FreeCADGui.ActiveDocument.getInEdit() is None, f"{a_before} -> {obj.A}")
+          and FreeCADGui.ActiveDocument.getInEdit() is None, f"{a_before} -> {obj.Stretch}")
 
     # Cancel: the object goes, and no undo step is left.
     undo_before = document.UndoCount
@@ -254,9 +254,9 @@ def run():
     dock = window().findChild(QtGui.QDockWidget, tcubic_panel.MAPS_NAME)
     check("maps dock visible", dock is not None and dock.isVisible())
     left, right = dock.figure.axes[:2]
-    check("maps for the segment's (a, c)", abs(dock.a_box.value() - obj.A) < 1e-3
-          and abs(dock.c_box.value() - obj.C) < 1e-3, (dock.a_box.value(), obj.A))
-    check("segment bar on the left map", any(abs(ln.get_xdata()[0] - obj.A) < 1e-12 and
+    check("maps for the segment's (a, c)", abs(dock.a_box.value() - obj.Stretch) < 1e-3
+          and abs(dock.c_box.value() - obj.Shear) < 1e-3, (dock.a_box.value(), obj.Stretch))
+    check("segment bar on the left map", any(abs(ln.get_xdata()[0] - obj.Stretch) < 1e-12 and
                                              sorted(ln.get_ydata()) == sorted(obj.TRange)
                                              for ln in left.lines))
     # The layout of the images, against the closed form of the T-cubic itself (a = 1,
@@ -321,7 +321,7 @@ def run():
     dock.curves.setChecked(False)
     settle(0.3)
     check("maps back", len(dock.figure.axes) == 2 and dock.map_c is dock.figure.axes[1])
-    dock.show_family(obj.A, obj.C, tuple(obj.TRange))
+    dock.show_family(obj.Stretch, obj.Shear, tuple(obj.TRange))
     check("maps screenshot saved", screenshot(SCREENSHOTS["screenshot-tcubic-maps.png"])
           and all(os.path.getsize(p) > 50000 for p in SCREENSHOTS["screenshot-tcubic-maps.png"]))
     check("no modal dialog at the end", QtGui.QApplication.activeModalWidget() is None)
