@@ -221,12 +221,13 @@ def build(obj, entries, size, with_shape=True):
     found).  with_shape False: no Shape (None), the Drawing only."""
     spacing = obj.ToothSpacing.Value if obj.DensityMode == "Per length" else None
     sampling = (obj.Mode.lower(), obj.TeethPerSpan, spacing, obj.Refine)
+    key = (*sampling, size)      # the heights depend on the size (modes radius, logarithmic)
     combs = []
     for field, _, sampled, _ in entries:
-        if sampling not in sampled:
+        if key not in sampled:
             sampled.clear()            # one sampling kept per curve: the current one
-            sampled[sampling] = CombCurve(field, size, *sampling)
-        combs.append(sampled[sampling])
+            sampled[key] = CombCurve(field, size, *sampling)
+        combs.append(sampled[key])
     scale = auto_scale(combs, size) if obj.AutoScale else obj.Scale
     flip = obj.Side == "Concave"
     min_length = max(MIN_TOOTH, MIN_TOOTH_RTOL * size)

@@ -282,6 +282,23 @@ def test_make_comb_takes_every_form_of_source(doc):
                       "list": 2 * single}
 
 
+@pytest.mark.parametrize("mode", ["logarithmic", "radius"])
+def test_a_source_added_later_rescales_the_cached_teeth(doc, mode):
+    """Tooth heights in these modes depend on the comb's size: a comb that gains a larger
+    source has the teeth of a comb made on both sources at once (the samples it keeps per
+    unchanged curve are made again for the new size)."""
+    a = feature(doc, "A", wave())
+    b = feature(doc, "B", wave(phase=1.0, count=25))
+    grown = fa.make_comb(a, mode=mode, scale=1.0, markers=False)
+    grown.Sources = [a, b]
+    doc.recompute()
+    direct = fa.make_comb([a, b], mode=mode, scale=1.0, markers=False)
+    ends = [[(tuple(e.Vertexes[0].Point), tuple(e.Vertexes[-1].Point))
+             for e in comb.Shape.Edges[:comb.ToothCount]] for comb in (grown, direct)]
+    assert grown.ToothCount == direct.ToothCount > 0
+    assert np.abs(np.array(ends[0]) - np.array(ends[1])).max() < 1e-12
+
+
 def test_make_comb_rejects_what_is_not_a_source():
     with pytest.raises(TypeError, match="document object"):
         fa.make_comb(wave())
