@@ -13,7 +13,7 @@ import numpy as np
 
 NARROW_STEPS = 60         # Newton-bisection steps at most for one isolated root
 NARROW_TOL = 4 * np.finfo(float).eps   # a step this small (relative) has converged
-EPS = np.finfo(float).tiny
+TINY = np.finfo(float).tiny
 ISOLATION_WIDTH = 1e-12   # an interval this narrow still holding several sign changes is one
                           # multiple root (or a cluster): odd multiplicity counts once
 
@@ -126,9 +126,7 @@ def _narrow(b, max_steps=NARROW_STEPS):
     n = b.shape[0] - 1
     if k == 0:
         return np.zeros(0)
-    signs = np.sign(b)
-    for i in range(1, len(signs)):              # zeros take the sign before them
-        signs[i] = np.where(signs[i] == 0, signs[i - 1], signs[i])
+    signs = _filled_signs(b)
     # The sign just right of the start (the start itself may be a root, at a knot).
     start_sign = signs[np.argmax(signs != 0, axis=0), np.arange(k)]
     i = np.argmax(signs[1:] != start_sign, axis=0)       # the polygon crosses in [i, i + 1]
@@ -148,7 +146,7 @@ def _narrow(b, max_steps=NARROW_STEPS):
         safe = (newton > a) & (newton < z) & (step <= 0.5 * last_step)
         # Converged (the step is rounding; x is a bracket end by now, so a bisection would
         # undo it): x stays.
-        converged = ~(step > NARROW_TOL * np.maximum(x, EPS))
+        converged = ~(step > NARROW_TOL * np.maximum(x, TINY))
         moved = np.where(converged, x, np.where(safe, newton, (a + z) / 2))
         last_step = np.abs(moved - x)
         x = moved
@@ -157,11 +155,17 @@ def _narrow(b, max_steps=NARROW_STEPS):
     return x
 
 
-def _sign_changes(b):
+def _filled_signs(b):
+    """Signs of the coefficients, zeros taking the sign before them (a zero between equal
+    signs is no change)."""
     signs = np.sign(b)
-    # Zeros take the sign before them, so a zero between equal signs is no change.
     for i in range(1, len(signs)):
         signs[i] = np.where(signs[i] == 0, signs[i - 1], signs[i])
+    return signs
+
+
+def _sign_changes(b):
+    signs = _filled_signs(b)
     return np.sum(signs[1:] * signs[:-1] < 0, axis=0)
 
 

@@ -228,7 +228,7 @@ class CurvatureField:
     def _derivatives(self, i, tau, order, grid=None):
         """[r, r', ..., r^(order)] (d/dtau, normalised units) in spans i at local tau.
         grid: (spans, nodes) when i, tau are `_grid_points(spans, nodes)`: the same values
-        from one matrix product per derivative (`_at_nodes`) instead of point by point."""
+        from one matrix product per derivative (`_evaluate`) instead of point by point."""
         h = _evaluate(self._taylor, i, tau, order, grid)
         if not self.rational:
             return [p[..., :-1] for p in h]

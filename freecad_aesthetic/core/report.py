@@ -273,10 +273,9 @@ class CurvatureReport:
 
     def summary(self):
         """The analysis as text (made once: the Report view and the panel both show it)."""
-        if "_summary" not in self.__dict__:
-            self._summary = self._summary_text()
-        return self._summary
+        return self._summary_text
 
+    @functools.cached_property
     def _summary_text(self):
         lines = [f"Curvature analysis{': ' + self.name if self.name else ''}"]
         curve = self.field.curve
