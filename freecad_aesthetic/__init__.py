@@ -7,6 +7,7 @@ The macro API::
     rep = fa.analyze(edge)          # Part.Edge or Part curve
     rep.extrema, rep.inflections, rep.pieces, rep.is_monotone
     rep.curvature(u), rep.alpha(u), rep.summary()
+    reps = fa.analyze_many(edges)   # the same for many edges at once, several times faster
 
     seg = fa.tcubic_hermite(p0, t0, p1, t1, a=None, c=None)   # G1 Hermite T-cubic segment
     seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
@@ -36,7 +37,7 @@ scipy and can say what is missing.
 from . import arguments
 
 __version__ = "0.1.0"
-__all__ = ["analyze", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
+__all__ = ["analyze", "analyze_many", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "InfeasibleHermite"]
 
@@ -57,6 +58,24 @@ def analyze(edge, name=None):
     anything with toBSpline / toNurbs).  Parameters in the report are the edge's own."""
     from .fc.adapter import analyze_shape
     return analyze_shape(edge, arguments.name("analyze", name, optional=True))
+
+
+def analyze_many(edges, names=None):
+    """[fa.analyze(edge, name) for each edge], computed together (the exact curvature of all
+    the edges in one pass of array operations: for a selection of many small edges, several
+    times faster), with one difference: an edge that cannot be analysed gives, in its place
+    in the list, the exception fa.analyze would raise for it, so that it stops none of the
+    others.  names: None, or one name (or None) per edge."""
+    from .fc.adapter import analyze_shapes
+    edges = arguments.items("analyze_many", "edges", edges,
+                            "a list of Part.Edge or Part curves")
+    names = [None] * len(edges) if names is None else arguments.items(
+        "analyze_many", "names", names, "None or a list of names (str or None)")
+    if len(names) != len(edges):
+        raise ValueError(f"analyze_many: names has {len(names)} entries for {len(edges)} "
+                         "edges: give one name (or None) per edge, or names=None")
+    return analyze_shapes(edges, [arguments.name("analyze_many", n, optional=True)
+                                  for n in names])
 
 
 def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):

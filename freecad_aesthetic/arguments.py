@@ -7,7 +7,7 @@ got and what it accepts, before numpy, scipy or OCC see it.
 No FreeCAD import: a FreeCAD Vector is recognised by its x, y, z attributes."""
 import math
 import numbers
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -118,3 +118,10 @@ def whole(where, name, value, low):
     if value < low:
         raise ValueError(f"{where}: {name} must be a whole number >= {low}, got {value!r}")
     return int(value)
+
+
+def items(where, name, value, accepts):
+    """value (a list, tuple or other iterable, not a string) as a list."""
+    if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
+        raise TypeError(f"{where}: {name} must be {accepts}, got {value!r}")
+    return list(value)

@@ -35,10 +35,10 @@ MAX_NAMED_REPORTS = 8
 A_FIG4_MIDDLE = 0.8165       # just above sqrt(6)/3: fig. 4's curves round the critical stretch
 
 
-def painted_colours(report, sample):
-    """RGB rows for `report.sample()` points in paper 000's scheme."""
-    trend = np.array([TREND_SIGN[p.trend] for p in report.pieces])[sample["piece"]]
-    return aesthetic_colours(sample["alpha"], trend)
+def painted_colours(report, alpha, piece):
+    """RGB rows in paper 000's scheme for points of the report with pointwise alpha, on the
+    pieces of the given indices (`report.alpha_sample`, or `sample`'s "alpha" and "piece")."""
+    return aesthetic_colours(alpha, np.array(report.trends)[piece])
 
 
 def feature_points(report, unit_size=1.0):
@@ -72,7 +72,7 @@ def draw_analysis(figure, reports, unit="mm", unit_size=1.0):
     per_span = int(np.clip(SAMPLE_BUDGET / max(spans, 1), MIN_SAMPLES_PER_SPAN,
                            SAMPLES_PER_SPAN))
     samples = [report.sample(per_span) for report in reports]
-    colours = [painted_colours(r, s) for r, s in zip(reports, samples)]
+    colours = [painted_colours(r, s["alpha"], s["piece"]) for r, s in zip(reports, samples)]
     samples = [_in_unit(sample, unit_size) for sample in samples]
     _draw_curvature(kappa_axes, reports, samples, colours, unit, unit_size)
     _draw_lcg(lcg_axes, reports, samples, unit, unit_size)

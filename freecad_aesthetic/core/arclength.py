@@ -101,17 +101,28 @@ def arc_table(speed_at, spans, whole_spans=None):
     space [0, spans] cut into resolved intervals.  speed_at(i, tau): the speed in spans i at
     local tau (broadcast); whole_spans: its values at the Kronrod nodes of every span, if the
     caller has a faster way to them."""
-    lo, width = np.arange(spans, dtype=float), np.ones(spans)
+    return arc_tables(speed_at, [0], [spans], whole_spans)[0]
+
+
+def arc_tables(speed_at, starts, counts, whole_spans=None):
+    """`arc_table` of several curves at once, curve k on the spans starting at starts[k]
+    (ascending) of counts[k] spans, all intervals halved together: [(cuts, arc length at each
+    cut from the curve's own start, node speeds)] with cuts in the shared span space.
+    whole_spans: the speeds at the Kronrod nodes of those spans, in that order."""
+    starts, counts = np.asarray(starts, dtype=int), np.asarray(counts, dtype=int)
+    lo = np.concatenate([np.arange(a, a + c) for a, c in zip(starts, counts)]).astype(float)
+    width = np.ones(len(lo))
+    share = np.zeros(starts[-1] + counts[-1])    # by span: its curve's arc length / its spans
     done_lo, done_arc, done_speed = [], [], []
-    share = None
     for level in range(ARC_MAX_LEVELS + 1):
         speed = (whole_spans if level == 0 and whole_spans is not None
                  else node_speeds(speed_at, lo, width))
         arc = speed @ kronrod_w * width
         gap = np.abs(arc - speed @ _embedded_gauss_w * width)
-        if share is None:
-            share = np.sum(arc) / spans
-        resolved = gap <= ARC_RTOL * (np.abs(arc) + share * width)
+        if level == 0:
+            first = np.cumsum(counts) - counts
+            share[lo.astype(int)] = np.repeat(np.add.reduceat(arc, first) / counts, counts)
+        resolved = gap <= ARC_RTOL * (np.abs(arc) + share[lo.astype(int)] * width)
         if not resolved.all():
             resolved[~resolved] = gap[~resolved] <= NOISE_FACTOR * width[~resolved] * _noise(
                 speed_at, lo[~resolved], width[~resolved], speed[~resolved])
@@ -128,8 +139,11 @@ def arc_table(speed_at, spans, whole_spans=None):
             break
     lo, arc = np.concatenate(done_lo), np.concatenate(done_arc)
     order = np.argsort(lo)
-    cuts = np.append(lo[order], float(spans))
-    return cuts, np.concatenate([[0.0], np.cumsum(arc[order])]), np.concatenate(done_speed)[order]
+    lo, arc, speed = lo[order], arc[order], np.concatenate(done_speed)[order]
+    ends = starts + counts
+    return [(np.append(lo[a:b], float(end)), np.concatenate([[0.0], np.cumsum(arc[a:b])]),
+             speed[a:b])
+            for a, b, end in zip(np.searchsorted(lo, starts), np.searchsorted(lo, ends), ends)]
 
 
 def arc_length(speed_at, cuts, cut_arc, v):

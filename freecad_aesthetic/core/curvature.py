@@ -23,7 +23,7 @@ Where floating point cannot resolve kappa on a span (its rounding bound above
 EXACT_ROUNDING_LIMIT: a sliver span of a high degree, a near-cusp, a nearly straight span whose
 curvature lies in the poles' last digits), that span's Taylor coefficients are computed in
 exact rational arithmetic from the stored poles (`nurbs.exact_span_taylor`) and rounded once;
-only what still cannot be resolved then raises ValueError (`_check_resolution`).
+only what still cannot be resolved then raises ValueError (`_resolution_error`).
 Points are addressed in "span space" v = i + tau; `to_span_space` maps edge parameters to it.
 Arc length is adaptive Gauss-Kronrod on the speed (`arclength`); `at_arc_length` inverts it in
 bulk for placing samples.
@@ -59,13 +59,15 @@ JUMP_RTOL = 1e-8              # curvature jump at a knot, relative to the local 
 TANGENT_JUMP_TOL = 1e-8       # tangent direction jump at a knot, in radians
 JUMP_ROUNDING_MARGIN = 1e2    # a jump at a knot must exceed this many times the rounding
                               # bound of both one-sided kappas (`_curvature_rounding`)
-RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _check_resolution asks, with the ends
+RESOLUTION_NODES = arclength.gauss_rule(8)[0]   # where _resolution_error asks, with the ends
 WEIGHT_RATIO_LIMIT = 1e30     # weights further apart leave homogeneous products overflowing
 EXACT_ROUNDING_LIMIT = 1e-9   # spans whose kappa may round by more (relative to the span's
                               # largest) are redone in exact arithmetic ...
 EXACT_SPANS_LIMIT = 64        # ... if there are no more than this many
 KAPPA_ROUNDING_LIMIT = 1e-4   # a curvature whose rounding bound (first order, all terms
                               # added: 10..100 times the error seen) exceeds this is no answer
+BATCH_SPANS = 256             # spans computed together at most (`fields`): positions in a
+                              # batch carry this many units of rounding in tau, no more
 STALL_RTOL = 1e-8             # |r''| below this (relative) where r' vanishes: the tangent is r'''
 
 
@@ -78,6 +80,16 @@ class CurvatureField:
     """
 
     def __init__(self, curve, normal=None):
+        local = self._frame(curve, normal)
+        error = _compute([self], [local])[0]
+        if error is not None:
+            raise error
+
+    def _frame(self, curve, normal):
+        """Checks the curve and sets what is its own (domain, size, plane); returns it in its
+        local frame, centred (before projecting: a small curve far from the origin keeps its
+        digits) and scaled to unit size, which keeps the rational terms free of cancellation.
+        Everything computed from there on (`_compute`) is in that frame's units."""
         if not isinstance(curve, NurbsCurve):
             raise TypeError("CurvatureField needs a NurbsCurve")
         self.curve = curve
@@ -106,26 +118,10 @@ class CurvatureField:
                              f"{curve.weights.max():.3g}: past a ratio of "
                              f"{WEIGHT_RATIO_LIMIT:g} floating point cannot evaluate the curve; "
                              "rebuild it with moderate weights")
-        # Centre (before projecting: a small curve far from the origin keeps its digits) and
-        # scale to unit size, which keeps the rational terms free of cancellation.
         shift = poles.mean(axis=0)
-        local = (poles - shift) @ matrix / self.size
-        _, taylor, rounding = span_polynomials(NurbsCurve(curve.degree, curve.knots, local,
-                                                          curve.weights, domain=curve.domain))
-        self._taylor, self._taylor_bound = _span_local(taylor, rounding)
-        self._feature_polynomials()
-        rounding = self._rounding_at_nodes()
-        unresolved = self._unresolved_spans(rounding)
-        if 0 < unresolved.size <= EXACT_SPANS_LIMIT:   # their digits, from exact arithmetic
-            self._taylor[:, :, unresolved], self._taylor_bound[:, :, unresolved] = \
-                exact_span_taylor(curve, self.breaks, unresolved, (matrix, shift, self.size))
-            self._feature_polynomials()
-            rounding = self._rounding_at_nodes()
-        self._check_resolution(rounding)
-        self.quadrature_cuts, self._cut_arc = self._arc_table()
-        self.length = float(self._cut_arc[-1])
-        self._inverse_arc = None   # the table at_arc_length builds on first use
-        self._broken = None        # broken_knots, on first use
+        self._transform = (matrix, shift, self.size)
+        return NurbsCurve(curve.degree, curve.knots, (poles - shift) @ matrix / self.size,
+                          curve.weights, domain=curve.domain)
 
     def _feature_polynomials(self):
         """N (inflections, straight spans) and E (extrema, arcs) in the Bernstein basis, each
@@ -181,14 +177,6 @@ class CurvatureField:
         kappa = kappa.reshape(CHECKPOINTS, len(spans))
         flat[spans] = np.ptp(kappa, axis=0) <= CONSTANT_RTOL * kappa.max(axis=0, initial=0)
         return flat
-
-    def _arc_table(self):
-        """(quadrature cuts, arc length at each cut): `arclength.arc_table` on the speed."""
-        grid = (np.arange(self.spans), arclength.kronrod_x)
-        whole_spans = self._speed_at(*_grid_points(*grid), grid=grid).reshape(-1, self.spans).T
-        cuts, cut_arc, self._node_speed = arclength.arc_table(self._speed_at, self.spans,
-                                                              whole_spans)
-        return cuts, cut_arc
 
     def at_arc_length(self, s):
         """Span-space positions at arc lengths s (vectorised, for placing samples in bulk),
@@ -356,21 +344,33 @@ class CurvatureField:
         return kind, before, after, turn
 
     def broken_knots(self):
-        """Whether kappa or the tangent jumps at each interior knot (computed once).
-
-        A knot of multiplicity degree - 2 or less leaves r twice differentiable, so nothing
-        can jump there unless r' vanishes; the others are asked `_broken_between`."""
+        """Whether kappa or the tangent jumps at each interior knot (computed once, for all
+        the curves computed with this one: `fields`)."""
         if self._broken is None:
-            inner = self.breaks[1:-1]
-            knots = self.curve.knots
+            self._batch._find_broken_knots()
+        return self._broken
+
+    def _find_broken_knots(self):
+        """broken_knots of every member of this batch field.  A knot of multiplicity degree - 2
+        or less leaves r twice differentiable, so nothing can jump there unless r' vanishes;
+        the others are asked `_broken_between`.  Where one member ends and the next begins
+        there is no knot: nothing is asked."""
+        ask = np.zeros(self.spans - 1, dtype=bool)   # at the end of each span but the last
+        for member, start in zip(self._members, self._starts):
+            inner = member.breaks[1:-1]
+            knots = member.curve.knots
             multiplicity = (np.searchsorted(knots, inner, "right")
                             - np.searchsorted(knots, inner, "left"))
-            left, right = np.arange(self.spans - 1), np.arange(1, self.spans)
-            ask = (multiplicity > self.curve.degree - 2) | self._speed_is_noise(right, 0.0)
-            self._broken = np.zeros(len(inner), dtype=bool)
-            if ask.any():
-                self._broken[ask] = self._broken_between(left[ask], right[ask])
-        return self._broken
+            ask[start:start + len(inner)] = multiplicity > member.curve.degree - 2
+        left = np.arange(self.spans - 1)
+        inside = np.ones(self.spans - 1, dtype=bool)
+        inside[self._starts[1:] - 1] = False
+        ask = inside & (ask | self._speed_is_noise(left + 1, 0.0))
+        broken = np.zeros(self.spans - 1, dtype=bool)
+        if ask.any():
+            broken[ask] = self._broken_between(left[ask], left[ask] + 1)
+        for member, start, count in zip(self._members, self._starts, self._counts):
+            member._broken = broken[start:start + count - 1]
 
     def _broken_between(self, left, right):
         """Whether kappa or the tangent jumps from the end of spans left to the start of
@@ -440,27 +440,28 @@ class CurvatureField:
         error = np.where(size[1] <= JUMP_ROUNDING_MARGIN * EPS * r1_bound, np.nan, error)
         return (kappa / self.size, size[1] * self.size, error) if with_values else error
 
-    def _check_resolution(self, rounding):
-        """Raises ValueError where floating point cannot give kappa to KAPPA_ROUNDING_LIMIT of
-        max(|kappa|, 1 / size) (weights spanning many orders of magnitude, a speed near
-        zero), at the ends and the inner Gauss nodes of every span: a number with no digits
-        is no answer, and neither is a span read from overflowing products.  A straight span
-        (kappa = 0 exactly) and a cusp (r' lost in rounding: its kappa is a limit, not a
-        value) are not asked.  rounding: `_rounding_at_nodes`."""
-        index, tau, kappa, error = rounding
+    def _relative_rounding(self, rounding):
+        """kappa's rounding bound relative to max(|kappa|, 1 / size) at the nodes of
+        `_rounding_at_nodes`; 0 where a span is straight (kappa = 0 exactly) or at a cusp (r'
+        lost in rounding: its kappa is a limit, not a value), which are not asked."""
+        index, _, kappa, error = rounding
         with np.errstate(invalid="ignore", over="ignore"):
-            relative = np.where(np.isnan(error) | self.straight[index], 0.0,
-                                error / np.maximum(kappa, 1 / self.size))
-        worst = int(np.argmax(relative))
-        if relative[worst] > KAPPA_ROUNDING_LIMIT:
-            u = self.to_parameter(index[worst] + tau[worst])
-            weights = self.curve.weights
-            raise ValueError(
-                f"the curvature near u = {u:.10g} cannot be computed in floating point to "
-                f"{KAPPA_ROUNDING_LIMIT:g} (its rounding reaches {relative[worst]:.2g} of it): "
-                + (f"the weights run from {weights.min():.3g} to {weights.max():.3g}; "
-                   if self.rational else "")
-                + "rebuild the curve with moderate weights and no near-cusp")
+            return np.where(np.isnan(error) | self.straight[index], 0.0,
+                            error / np.maximum(kappa, 1 / self.size))
+
+    def _resolution_error(self, v, relative):
+        """The ValueError for a curvature at span-space v that floating point cannot give to
+        KAPPA_ROUNDING_LIMIT of max(|kappa|, 1 / size) (weights spanning many orders of
+        magnitude, a speed near zero), at the ends and the inner Gauss nodes of every span: a
+        number with no digits is no answer, and neither is a span read from overflowing
+        products."""
+        weights = self.curve.weights
+        return ValueError(
+            f"the curvature near u = {self.to_parameter(v):.10g} cannot be computed in floating "
+            f"point to {KAPPA_ROUNDING_LIMIT:g} (its rounding reaches {relative:.2g} of it): "
+            + (f"the weights run from {weights.min():.3g} to {weights.max():.3g}; "
+               if self.rational else "")
+            + "rebuild the curve with moderate weights and no near-cusp")
 
     def _rounding_at_nodes(self):
         """(span, tau, |kappa|, its rounding bound) at the ends and inner Gauss nodes of every
@@ -501,67 +502,205 @@ class CurvatureField:
         return np.where(stalled[:, None], r[2], direction)
 
     def features(self):
-        """Exact breakpoints of |kappa|'s behaviour, in span space.
+        """Exact breakpoints of |kappa|'s behaviour, in span space (found once, for all the
+        curves computed with this one: `fields`).
 
         Returns (boundaries, kinds, trends): boundaries from 0 to the span count; kinds[j]
         names interior boundary j+1 ('max', 'min', 'inflection', 'discontinuity' or
         'transition' between a constant and a varying stretch); trends[j] is +1, -1 or 0 for
         |kappa| on the piece between boundaries j and j+1.
         """
+        if self._features is None:
+            self._batch._find_features()
+        boundaries, kinds, trends = self._features
+        return boundaries.copy(), list(kinds), list(trends)
+
+    def _find_features(self):
+        """features of every member of this batch field, all spans at once; a member's start
+        is a boundary of the batch's, where nothing carries over from the member before."""
         candidates = [np.arange(1, self.spans, dtype=float),
                       self._roots(self._e, self._e_bound, ~self.constant, self._extremum_step)]
         if self.planar:
             candidates.append(self._roots(self._n, self._n_bound, ~self.straight,
                                           self._inflection_step))
         cuts = np.unique(np.concatenate([[0.0, float(self.spans)], *candidates]))
+        first_cut = np.searchsorted(cuts, self._starts)      # where each member starts
         i, tau = self._locate_spans((cuts[:-1] + cuts[1:]) / 2)
         kappa, g = self._local_at(i, tau)[:2]
         side = np.where(self.straight[i], 0, np.sign(kappa))
         trend = np.where(self.constant[i] | ~np.isfinite(g), 0, np.sign(g)).astype(int)
-        trend = self._without_noise_trends(cuts, i, trend)
-        broken = self.broken_knots()
+        trend = self._without_noise_trends(cuts, i, trend, first_cut[self._owner[i]])
+        if self._members[0]._broken is None:    # (all members get theirs at once)
+            self._find_broken_knots()
+        broken = np.concatenate([np.append(m._broken, False) for m in self._members])
         inner = np.arange(1, len(cuts) - 1)
         v = cuts[inner]
         knot = np.where(v == np.floor(v), v.astype(int) - 1, -1)   # -1: not at a knot
-        jump = np.append(broken, False)[knot]
+        jump = broken[knot]
         inflection = ~jump & self.planar & (side[inner - 1] * side[inner] < 0)
         before, after = trend[inner - 1], trend[inner]
         kept = jump | inflection | (before != after)
+        kept[first_cut[1:] - 1] = True
         turn_kind = np.where((before == 1) & (after == -1), "max",
                              np.where((before == -1) & (after == 1), "min", "transition"))
-        kinds = np.where(jump, "discontinuity", np.where(inflection, "inflection", turn_kind))
+        kinds = np.where(jump, "discontinuity", np.where(inflection, "inflection",
+                                                         turn_kind))[kept].tolist()
         boundaries = np.concatenate([[0.0], v[kept], [float(self.spans)]])
-        return self._without_noise_pairs(boundaries, kinds[kept].tolist(),
-                                         [int(trend[0])] + after[kept].tolist())
+        trends = [int(trend[0])] + after[kept].tolist()
+        kappa = np.abs(self.curvature(boundaries))
+        ends = np.searchsorted(boundaries, np.append(self._starts, self.spans))
+        for member, start, a, b in zip(self._members, self._starts, ends[:-1], ends[1:]):
+            member._features = _without_noise_pairs(boundaries[a:b + 1] - start,
+                                                    kinds[a:b - 1], trends[a:b],
+                                                    kappa[a + 1:b].tolist())
 
-    def _without_noise_trends(self, cuts, spans, trends):
+    def _without_noise_trends(self, cuts, spans, trends, first):
         """Trends of the stretches between cuts, with those over which |kappa| changes by no
         more than CONSTANT_RTOL (roots of an E that is rounding noise: an arc of high degree,
-        a sliver) taking the trend of the stretch before them, or 0 at the start of the curve
-        and after a constant one: they carry no extremum of their own."""
+        a sliver) taking the trend of the stretch before them, or 0 at the start of a curve
+        (first: the index of the first stretch of each one's curve) and after a constant
+        one: they carry no extremum of their own."""
         ends = np.abs([self._local_at(spans, cuts[:-1] - spans, order=2)[0],
                        self._local_at(spans, cuts[1:] - spans, order=2)[0]])
         with np.errstate(invalid="ignore"):
             noise = np.abs(ends[1] - ends[0]) <= CONSTANT_RTOL * ends.max(axis=0)
         own = ~noise | (trends == 0)
         last = np.maximum.accumulate(np.where(own, np.arange(len(trends)), -1))
-        return np.where(own, trends, np.where(last >= 0, trends[np.maximum(last, 0)], 0))
+        return np.where(own, trends, np.where(last >= first, trends[np.maximum(last, 0)], 0))
 
-    def _without_noise_pairs(self, boundaries, kinds, trends):
-        """Drops each max-min pair side by side whose curvatures agree to NOISE_PAIR_RTOL:
-        a double root of E (a stationary, not extremal, point of kappa) that rounding split."""
-        boundaries = list(boundaries)
-        kappa = list(np.abs(self.curvature(np.array(boundaries[1:-1]))))
-        j = 0
-        while j < len(kinds) - 1:
-            pair = {kinds[j], kinds[j + 1]} == {"max", "min"}
-            if pair and abs(kappa[j] - kappa[j + 1]) <= NOISE_PAIR_RTOL * max(kappa[j],
-                                                                              kappa[j + 1]):
-                del boundaries[j + 1:j + 3], kinds[j:j + 2], kappa[j:j + 2], trends[j + 1:j + 3]
-                j = max(j - 1, 0)
-            else:
-                j += 1
-        return np.array(boundaries), kinds, trends
+
+def _without_noise_pairs(boundaries, kinds, trends, kappa):
+    """(boundaries, kinds, trends) without each max-min pair side by side whose curvatures
+    (|kappa| at the interior boundaries) agree to NOISE_PAIR_RTOL: a double root of E (a
+    stationary, not extremal, point of kappa) that rounding split."""
+    boundaries = list(boundaries)
+    j = 0
+    while j < len(kinds) - 1:
+        pair = {kinds[j], kinds[j + 1]} == {"max", "min"}
+        if pair and abs(kappa[j] - kappa[j + 1]) <= NOISE_PAIR_RTOL * max(kappa[j],
+                                                                          kappa[j + 1]):
+            del boundaries[j + 1:j + 3], kinds[j:j + 2], kappa[j:j + 2], trends[j + 1:j + 3]
+            j = max(j - 1, 0)
+        else:
+            j += 1
+    return np.array(boundaries), kinds, trends
+
+
+def fields(curves, normals=None):
+    """The CurvatureField of each curve (with its normal: as CurvatureField(curve, normal)),
+    computed together: curves of one kind (degree, planar or not, rational or not) go through
+    every array operation at once, span by span, so two hundred curves of ten spans cost
+    little more than one of two thousand.  Returns, for each curve, its field or the
+    ValueError (DegenerateCurve among them) that CurvatureField raises for it."""
+    normals = [None] * len(curves) if normals is None else normals
+    results, groups = [None] * len(curves), {}
+    for k, (curve, normal) in enumerate(zip(curves, normals)):
+        field = CurvatureField.__new__(CurvatureField)
+        try:
+            local = field._frame(curve, normal)
+        except ValueError as error:
+            results[k] = error
+            continue
+        groups.setdefault((curve.degree, field.planar, field.rational), []).append(
+            (k, field, local))
+    for members in groups.values():
+        for chunk in _chunks(members, lambda member: member[1].spans):
+            indices, group, local = zip(*chunk)
+            for k, field, error in zip(indices, group, _compute(group, local)):
+                results[k] = field if error is None else error
+    return results
+
+
+def _chunks(items, spans):
+    """items in consecutive runs of at most BATCH_SPANS spans (spans(item)) each, or of one
+    item that has more: a position in a batch is v = span index + tau, whose rounding grows
+    with the index, so a batch keeps it to what a curve of BATCH_SPANS spans has alone."""
+    chunk, total = [], 0
+    for item in items:
+        if chunk and total + spans(item) > BATCH_SPANS:
+            yield chunk
+            chunk, total = [], 0
+        chunk.append(item)
+        total += spans(item)
+    if chunk:
+        yield chunk
+
+
+def _compute(group, local):
+    """Fills in the fields of `group` (of one kind, their `_frame` set; local: their curves in
+    their own frames) as one field of unit size holding all their spans, whose arrays each
+    field then views.  Every decision is relative to the size (the local frame's), so each
+    field gets what it would get alone.  Spans that floating point cannot resolve are redone
+    in exact arithmetic from the stored poles (`nurbs.exact_span_taylor`), if a curve has no
+    more than EXACT_SPANS_LIMIT of them.  Returns, per field, None or the ValueError saying
+    why its curvature cannot be computed."""
+    batch = CurvatureField.__new__(CurvatureField)
+    batch.planar, batch.beta, batch.rational = group[0].planar, group[0].beta, group[0].rational
+    batch.size = 1.0
+    counts = np.array([field.spans for field in group])
+    starts = np.cumsum(counts) - counts
+    batch.spans = int(counts.sum())
+    batch._owner = np.repeat(np.arange(len(group)), counts)    # the member of each span
+    polynomials = [span_polynomials(curve)[1:] for curve in local]
+    batch._taylor, batch._taylor_bound = _span_local(
+        *(np.concatenate([p[j] for p in polynomials], axis=2) for j in (0, 1)))
+    batch._feature_polynomials()
+    rounding = batch._rounding_at_nodes()
+    unresolved = batch._unresolved_spans(rounding)
+    owner = batch._owner
+    redo = [(k, unresolved[owner[unresolved] == k]) for k in np.unique(owner[unresolved])]
+    redo = [(k, spans) for k, spans in redo if spans.size <= EXACT_SPANS_LIMIT]
+    for k, spans in redo:     # their digits, from exact arithmetic
+        field = group[k]
+        batch._taylor[:, :, spans], batch._taylor_bound[:, :, spans] = exact_span_taylor(
+            field.curve, field.breaks, spans - starts[k], field._transform)
+    if redo:
+        batch._feature_polynomials()
+        rounding = batch._rounding_at_nodes()
+    relative = batch._relative_rounding(rounding)
+    node_owner = owner[rounding[0]]
+    worst = np.zeros(len(group))
+    np.maximum.at(worst, node_owner, relative)
+    errors = [None] * len(group)
+    for k in np.nonzero(worst > KAPPA_ROUNDING_LIMIT)[0]:
+        node = int(np.argmax(np.where(node_owner == k, relative, -1.0)))
+        errors[k] = group[k]._resolution_error(rounding[0][node] - starts[k] + rounding[1][node],
+                                               relative[node])
+    good = [k for k, error in enumerate(errors) if error is None]
+    members = [group[k] for k in good]
+    if not members:
+        return errors
+    if len(members) < len(group):      # the others' numbers cannot be trusted: spans out
+        keep = np.isin(owner, good)
+        for name in ("_taylor", "_taylor_bound"):
+            setattr(batch, name, getattr(batch, name)[:, :, keep])
+        for name in ("_e", "_e_bound") + (("_n", "_n_bound") if batch.planar else ()):
+            setattr(batch, name, getattr(batch, name)[:, keep])
+        batch.straight, batch.constant = batch.straight[keep], batch.constant[keep]
+        counts = counts[good]
+        batch.spans = int(counts.sum())
+    batch._members, batch._counts = members, counts
+    batch._starts = starts = np.cumsum(counts) - counts
+    batch._owner = np.repeat(np.arange(len(members)), counts)
+    grid = (np.arange(batch.spans), arclength.kronrod_x)
+    whole_spans = batch._speed_at(*_grid_points(*grid), grid=grid).reshape(-1, batch.spans).T
+    tables = arclength.arc_tables(batch._speed_at, starts, counts, whole_spans)
+    for field, start, count, (cuts, cut_arc, node_speed) in zip(members, starts, counts,
+                                                                  tables):
+        part = slice(start, start + count)
+        field._taylor = batch._taylor[:, :, part]
+        field._taylor_bound = batch._taylor_bound[:, :, part]
+        field._e, field._e_bound = batch._e[:, part], batch._e_bound[:, part]
+        field._n, field._n_bound = ((batch._n[:, part], batch._n_bound[:, part])
+                                    if batch.planar else (None, None))
+        field.straight, field.constant = batch.straight[part], batch.constant[part]
+        field.quadrature_cuts = cuts - start
+        field._cut_arc, field._node_speed = cut_arc * field.size, node_speed * field.size
+        field.length = float(field._cut_arc[-1])
+        field._inverse_arc = None   # the table at_arc_length builds on first use
+        field._batch = batch        # which finds the features and broken knots of all
+        field._features = field._broken = None
+    return errors
 
 
 def _unit(vector):

@@ -86,8 +86,9 @@ class CurvatureReport:
         self._boundaries = boundaries
         self.extrema, self.inflections, self.discontinuities = [], [], []
         inner = boundaries[1:-1]
-        jumps = iter(zip(*(x.tolist() for x in field.knot_jumps(
-            [int(v) - 1 for v, kind in zip(inner, kinds) if kind == "discontinuity"]))))
+        jump_knots = [int(v) - 1 for v, kind in zip(inner, kinds) if kind == "discontinuity"]
+        jumps = iter(zip(*(x.tolist() for x in field.knot_jumps(jump_knots))) if jump_knots
+                     else ())
         kappa = field.curvature(inner).tolist()
         for j, (v, kind, (u, s, point)) in enumerate(zip(inner, kinds, self._locate(inner))):
             if kind in ("max", "min"):
@@ -101,6 +102,12 @@ class CurvatureReport:
         at_seam = seam_kind in ("max", "min", "inflection")
         self._trimmed = np.array([at_seam] + [k != "discontinuity" for k in kinds] + [at_seam])
         self.is_monotone = not self.extrema and not self.discontinuities
+
+    @property
+    def trends(self):
+        """The trend of |kappa| on each piece (+1 increasing, -1 decreasing, 0 constant, along
+        u), from the exact features: what `pieces` gives without their LCG fits."""
+        return self._trends.tolist()
 
     @functools.cached_property
     def pieces(self):
@@ -234,17 +241,33 @@ class CurvatureReport:
             samples[per_span] = self._sample(per_span)
         return dict(samples[per_span])
 
+    def alpha_sample(self, per_span=32):
+        """(u, alpha, piece) at the points of `sample(per_span)`, without the arc lengths and
+        LCG points `sample` adds: what painting the curve by alpha needs (the overlay)."""
+        if per_span in self.__dict__.get("_samples", {}):
+            sample = self.sample(per_span)
+            return sample["u"], sample["alpha"], sample["piece"]
+        v, piece = self._sample_positions(per_span)
+        _, g, g1, h, _ = self.field.local(v)
+        return self._u(v), lcg.alpha_from_log_derivatives(self.field, v, g, g1, h), piece
+
+    def _sample_positions(self, per_span):
+        """(span-space positions, piece index of each): each piece sampled on its own."""
+        v0, v1 = self._boundaries[:-1], self._boundaries[1:]
+        count = np.maximum(min(8, per_span + 1), (per_span * (v1 - v0)).astype(int) + 2)
+        piece = np.repeat(np.arange(len(count)), count)
+        fraction = (np.arange(count.sum()) - (np.cumsum(count) - count)[piece]) / (count - 1)[piece]
+        v = np.where(fraction < 1, v0[piece] + (v1 - v0)[piece] * fraction, v1[piece])
+        return v, piece
+
+    def _u(self, v):
+        return np.asarray(self._from_curve(self.field.to_parameter(v)), dtype=float)
+
     def _sample(self, per_span):
-        parts = []
-        for index, (v0, v1) in enumerate(zip(self._boundaries[:-1], self._boundaries[1:])):
-            count = max(min(8, per_span + 1), int(per_span * (v1 - v0)) + 2)
-            parts.append((np.linspace(v0, v1, count), index))
-        v = np.concatenate([p[0] for p in parts])
-        piece = np.concatenate([np.full(len(p[0]), p[1]) for p in parts])
+        v, piece = self._sample_positions(per_span)
         kappa, g, g1, h, speed = self.field.local(v)
         x, y = lcg.lcg_from_local(kappa, g, speed)
-        sample = {"u": np.asarray(self._from_curve(self.field.to_parameter(v)), dtype=float),
-                  "s": self.field.arc_length(v), "curvature": kappa,
+        sample = {"u": self._u(v), "s": self.field.arc_length(v), "curvature": kappa,
                   "alpha": lcg.alpha_from_log_derivatives(self.field, v, g, g1, h),
                   "lcg_x": x, "lcg_y": y, "piece": piece}
         for values in sample.values():

@@ -17,7 +17,7 @@ import numpy as np
 import Part
 
 from ..core import CurvatureField, CurvatureReport, NurbsCurve, conics
-from ..core.curvature import PARAMETER_SLACK
+from ..core.curvature import PARAMETER_SLACK, fields as curvature_fields
 from ..core.nurbs import DegenerateCurve, oriented
 from ..core.offset import OffsetField
 
@@ -151,19 +151,44 @@ def _mapper(source, target, source_range, target_range):
 
 
 def analyze_shape(shape, name=None):
-    curve, first, last = curve_and_range(shape)
-    name = name or type(curve).__name__
-    offset = _planar_offset(curve, first, last)
-    if offset:
-        return CurvatureReport(None, name=name, to_curve=offset[1], from_curve=offset[2],
-                               field=offset[0])
-    nurbs, to_curve, from_curve = to_nurbs(curve, first, last)
-    try:
-        return CurvatureReport(nurbs, name=name, to_curve=to_curve, from_curve=from_curve)
-    except DegenerateCurve:
-        if isinstance(shape, Part.Shape):   # found here, not by edge.Length: that integrates
-            raise DegenerateCurve(ZERO_LENGTH_EDGE) from None
-        raise
+    result = analyze_shapes([shape], [name])[0]
+    if isinstance(result, Exception):
+        raise result
+    return result
+
+
+def analyze_shapes(shapes, names=None):
+    """The CurvatureReport of each shape (an edge or a Part curve; names: None or one name
+    each), the curvature fields of all of them computed together (`curvature.fields`): a
+    report, or in its place the exception its analysis raised (ValueError for what the core
+    cannot take: a degenerate edge, weights floating point cannot resolve, ...; TypeError
+    for what is not a curve), so that one bad edge among many stops none of the others."""
+    results, pending = [None] * len(shapes), []
+    for k, (shape, name) in enumerate(zip(shapes, names or [None] * len(shapes))):
+        try:
+            curve, first, last = curve_and_range(shape)
+            name = name or type(curve).__name__
+            offset = _planar_offset(curve, first, last)
+            if offset:
+                results[k] = CurvatureReport(None, name=name, to_curve=offset[1],
+                                             from_curve=offset[2], field=offset[0])
+            else:
+                pending.append((k, name, *to_nurbs(curve, first, last)))
+        except Exception as error:      # (OCC's own errors among them)
+            results[k] = error
+    fields = curvature_fields([nurbs for _, _, nurbs, _, _ in pending])
+    for (k, name, nurbs, to_curve, from_curve), field in zip(pending, fields):
+        if isinstance(field, DegenerateCurve) and isinstance(shapes[k], Part.Shape):
+            field = DegenerateCurve(ZERO_LENGTH_EDGE)  # found here, not by edge.Length: that
+        if isinstance(field, Exception):              # integrates
+            results[k] = field
+            continue
+        try:
+            results[k] = CurvatureReport(nurbs, name=name, to_curve=to_curve,
+                                         from_curve=from_curve, field=field)
+        except Exception as error:
+            results[k] = error
+    return results
 
 
 def _planar_offset(curve, first, last):

@@ -16,6 +16,7 @@ ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abs
 STATUS_SECONDS = 10
 FULL_SUMMARIES = 8         # more edges analysed at once get one line each
 PROGRESS_SECONDS = 0.1     # repaints while analysing: often enough to look alive, no more
+ANALYSED_AT_ONCE = 50      # edges per fa.analyze_many call: most of its speed, and progress
 # User-visible text goes through Qt's translation (FreeCAD loads translations/ in InitGui):
 # commands' texts in their command's context, the rest in "Aesthetic".
 translate = FreeCAD.Qt.translate
@@ -106,15 +107,17 @@ def analyze_sources(source):
             shown[0] = time.monotonic()
 
     try:
-        for label, edge, placement in edges:
-            try:
-                report = fa.analyze(edge, label)
-            except Exception as error:       # any shape the core cannot take: say so, go on
-                problems.append(f"{label}: cannot analyse: {error}")
-            else:
-                reports.append(report)
-                drawn.append((report, _placed_points(report, placement)))
-            step()
+        for start in range(0, len(edges), ANALYSED_AT_ONCE):
+            chunk = edges[start:start + ANALYSED_AT_ONCE]
+            results = fa.analyze_many([edge for _, edge, _ in chunk],
+                                      [label for label, _, _ in chunk])
+            for (label, _, placement), report in zip(chunk, results):
+                if isinstance(report, Exception):   # a shape the core cannot take: say so
+                    problems.append(f"{label}: cannot analyse: {report}")
+                else:
+                    reports.append(report)
+                    drawn.append((report, _placed_points(report, placement)))
+                step()
         view = FreeCADGui.ActiveDocument.ActiveView
         if reports and hasattr(view, "getSceneGraph"):   # not a drawing or spreadsheet view
             overlay.show(view, overlay.build_overlay(drawn, step))

@@ -42,9 +42,9 @@ def build_overlay(analyses, step=None):
     per_span = int(np.clip(POINT_BUDGET / max(spans, 1), MIN_SAMPLES_PER_SPAN,
                            plots.SAMPLES_PER_SPAN))
     for report, points in analyses:
-        sample = report.sample(per_span)
-        xyz = points(sample["u"])
-        root.addChild(_painted_curve(xyz, sample["piece"], plots.painted_colours(report, sample)))
+        u, alpha, piece = report.alpha_sample(per_span)
+        root.addChild(_painted_curve(points(u), piece, plots.painted_colours(report, alpha,
+                                                                             piece)))
         for kind, us in _feature_parameters(report).items():
             if us:
                 features[kind].append(points(np.array(us)))

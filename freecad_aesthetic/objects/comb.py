@@ -27,7 +27,7 @@ import Part
 
 from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
                          principal_diagonal, size_points, tooth_colours as _tooth_colours)
-from ..core.curvature import CurvatureField
+from ..core.curvature import fields as curvature_fields
 from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
 from .. import arguments
 from .base import FeatureProxy, progress, transaction
@@ -152,16 +152,18 @@ class CurvatureComb(FeatureProxy):
         curvature field and finds no feature again, and a change of the scale or side
         samples nothing again."""
         previous, self._fields = getattr(self, "_fields", {}), {}
-        entries = []
-        for curve in curves:
-            key = (curve.degree, curve.knots.tobytes(), curve.poles.tobytes(),
-                   curve.weights.tobytes(), curve.origin.tobytes(), curve.closed)
-            entry = (self._fields.get(key) or previous.get(key)
-                     or [CurvatureField(curve), None, {}, size_points(curve)])
-            self._fields[key] = entry
-            entries.append(entry)
+        keys = [(curve.degree, curve.knots.tobytes(), curve.poles.tobytes(),
+                 curve.weights.tobytes(), curve.origin.tobytes(), curve.closed)
+                for curve in curves]
+        new = {key: curve for key, curve in zip(keys, curves) if key not in previous}
+        for (key, curve), field in zip(new.items(), curvature_fields(list(new.values()))):
+            if isinstance(field, Exception):
+                raise field
+            previous[key] = [field, None, {}, size_points(curve)]
+        for key in keys:
+            self._fields[key] = previous[key]
             step()
-        return entries
+        return [self._fields[key] for key in keys]
 
     def has_problem(self, obj):
         return bool(getattr(obj, "Status", ""))    # (a file from before Status: none yet)
