@@ -277,14 +277,16 @@ class CurvatureReport:
     def curvature_range(self):
         """(lowest, highest) curvature over the curve, exactly: kappa is monotone between
         the features, so its extremes are among its values at the ends, the extrema, the
-        inflections (0) and both sides of each jump."""
-        lo, hi = self.field.domain
-        ends = self.field.curvature(self.field.to_span_space(np.array([lo, hi])))
-        values = [*ends.tolist(), *(e.curvature for e in self.extrema),
-                  *(0.0 for _ in self.inflections),
-                  *(k for d in self.discontinuities
-                    for k in (d.curvature_before, d.curvature_after))]
-        return float(min(values)), float(max(values))
+        inflections (0) and both sides of each jump (found once)."""
+        if "_curvature_range" not in self.__dict__:
+            lo, hi = self.field.domain
+            ends = self.field.curvature(self.field.to_span_space(np.array([lo, hi])))
+            values = [*ends.tolist(), *(e.curvature for e in self.extrema),
+                      *(0.0 for _ in self.inflections),
+                      *(k for d in self.discontinuities
+                        for k in (d.curvature_before, d.curvature_after))]
+            self._curvature_range = (float(min(values)), float(max(values)))
+        return self._curvature_range
 
     def digest(self, length_unit=None):
         """One line: the name, the feature counts and the curvature range (for many edges at

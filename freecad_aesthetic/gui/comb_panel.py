@@ -16,6 +16,7 @@ import FreeCADGui
 
 from ..fc.units import user_length_unit
 from .commands import QT_TRANSLATE_NOOP, translate
+from ..objects.base import recompute_alone
 from ..objects.comb import COLOURINGS, DENSITY_MODES, MODES, SETTINGS, live_edit
 
 SETTING_NAMES = [name for _, name, _, _, _ in SETTINGS if name != "Sources"]
@@ -218,7 +219,7 @@ class CombTaskPanel:
 
     def accept(self):
         self._apply_pending_scale()
-        self.obj.recompute()           # the Shape of the live edit, in the same undo step
+        recompute_alone(self.obj)      # the Shape of the live edit, in the same undo step
         self.document.commitTransaction()
         self._close()
         return True
@@ -232,7 +233,7 @@ class CombTaskPanel:
         for name, value in self.saved.items():
             if getattr(self.obj, name) != value:
                 setattr(self.obj, name, value)
-        self.obj.recompute()
+        recompute_alone(self.obj)
         self.document.abortTransaction()
         self._close()
         return True

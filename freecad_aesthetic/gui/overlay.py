@@ -43,11 +43,15 @@ def build_overlay(analyses, step=None):
                            plots.SAMPLES_PER_SPAN))
     for report, points in analyses:
         u, alpha, piece = report.alpha_sample(per_span)
-        root.addChild(_painted_curve(points(u), piece, plots.painted_colours(report, alpha,
-                                                                             piece)))
-        for kind, us in _feature_parameters(report).items():
+        at_features = _feature_parameters(report)
+        xyz = points(np.concatenate([u, *map(np.asarray, at_features.values())]))  # one call
+        root.addChild(_painted_curve(xyz[:len(u)], piece, plots.painted_colours(report, alpha,
+                                                                                piece)))
+        start = len(u)
+        for kind, us in at_features.items():
             if us:
-                features[kind].append(points(np.array(us)))
+                features[kind].append(xyz[start:start + len(us)])
+                start += len(us)
         if step:
             step()
     for kind, positions in features.items():

@@ -108,6 +108,14 @@ class FeatureProxy:
     __setstate__ = loads
 
 
+def recompute_alone(obj):
+    """obj.recompute(), then marked up to date: FreeCAD's obj.recompute() leaves the object
+    touched (a document recompute does not), so the next document recompute would compute it
+    all again."""
+    obj.recompute()
+    obj.purgeTouched()
+
+
 @contextmanager
 def progress(title, steps):
     """step() for work of `steps` steps, shown in FreeCAD's progress bar (which also keeps the

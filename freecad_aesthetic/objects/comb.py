@@ -30,7 +30,7 @@ from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
 from ..core.curvature import fields as curvature_fields
 from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
 from .. import arguments
-from .base import FeatureProxy, progress, transaction
+from .base import FeatureProxy, progress, recompute_alone, transaction
 
 MODES = ("Curvature", "Radius", "Logarithmic")
 SIDES = ("Convex", "Concave")
@@ -420,5 +420,5 @@ def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, 
             sources.setdefault(linked.Document.Name, []).append(linked)
         for name, linked in sources.items():
             FreeCAD.getDocument(name).recompute(linked)
-        obj.recompute()
+        recompute_alone(obj)
     return obj
