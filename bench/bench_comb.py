@@ -27,7 +27,7 @@ import numpy as np  # noqa: E402
 import Part  # noqa: E402
 
 from freecad_aesthetic.core.comb import AUTO_FRACTION, CombCurve, comb_size  # noqa: E402
-from freecad_aesthetic.core.curvature import CurvatureField  # noqa: E402
+from freecad_aesthetic.core.curvature import CurvatureField, fields  # noqa: E402
 from freecad_aesthetic.fc.adapter import curve_and_range, to_nurbs  # noqa: E402
 from freecad_aesthetic.objects.comb import make_comb  # noqa: E402
 from table import record  # noqa: E402
@@ -160,11 +160,11 @@ def main():
     # Where a cold recompute goes, stage by stage (the same calls the comb makes).
     stages = {
         "adapter (to_nurbs)": lambda: [to_nurbs(*curve_and_range(e))[0] for e in edges],
-        "curvature fields": lambda: [CurvatureField(n) for n in nurbs],
+        "curvature fields": lambda: fields(nurbs),
     }
-    fields = [CurvatureField(n) for n in nurbs]
+    curve_fields = fields(nurbs)
     stages["comb samples (core)"] = lambda: [
-        CombCurve(f, size, per_span=args.per_span, refine=False) for f in fields]
+        CombCurve(f, size, per_span=args.per_span, refine=False) for f in curve_fields]
     combs = stages["comb samples (core)"]()
     stages["teeth as Part.makeLine"] = lambda: [
         Part.makeLine(b, t) for c in combs for b, t in zip(

@@ -480,8 +480,7 @@ class CurvatureField:
         sliver (a span 1e-8 of a rational curve long)."""
         index, _, kappa, error = rounding
         floor = STRAIGHT_KAPPA / self.size
-        span_kappa = np.full(self.spans, floor)
-        np.fmax.at(span_kappa, index, kappa)
+        span_kappa = np.fmax(np.fmax.reduce(_by_span(kappa, self.spans), axis=0), floor)
         with np.errstate(invalid="ignore", over="ignore"):
             unsure = np.where(self.straight[index], error > floor,
                               error > EXACT_ROUNDING_LIMIT * span_kappa[index])
@@ -659,8 +658,7 @@ def _compute(group, local):
         rounding = batch._rounding_at_nodes()
     relative = batch._relative_rounding(rounding)
     node_owner = owner[rounding[0]]
-    worst = np.zeros(len(group))
-    np.maximum.at(worst, node_owner, relative)
+    worst = np.maximum.reduceat(_by_span(relative, batch.spans).max(axis=0), starts)
     errors = [None] * len(group)
     for k in np.nonzero(worst > KAPPA_ROUNDING_LIMIT)[0]:
         node = int(np.argmax(np.where(node_owner == k, relative, -1.0)))
@@ -720,6 +718,11 @@ def _grid_points(spans, nodes):
     return np.tile(spans, len(nodes)), np.repeat(nodes, len(spans))
 
 
+def _by_span(values, spans):
+    """Values at `_grid_points` of all spans as (nodes, spans)."""
+    return np.reshape(values, (-1, spans))
+
+
 def _evaluate(coefficients, i, tau, order, grid=None, magnitudes=False):
     """[p, p', ..., p^(order)] of the span polynomials (`span_polynomials`' layout: each half
     of a span from its own end) in spans i at local tau, by Horner's scheme; or, with grid =
@@ -731,17 +734,20 @@ def _evaluate(coefficients, i, tau, order, grid=None, magnitudes=False):
         return _horner(coefficients[:, side, i], (np.abs(t) if magnitudes else t)[..., None],
                        order)
     spans, nodes = grid
-    matrices, side = _node_matrices(tuple(nodes.tolist()), coefficients.shape[0], order,
-                                    magnitudes)
-    both = np.tensordot(matrices, coefficients[:, :, spans], axes=(2, 0))
-    values = both[:, np.arange(len(nodes)), side]           # (order + 1, node, span, dim)
+    matrices, sides = _node_matrices(tuple(nodes.tolist()), coefficients.shape[0], order,
+                                     magnitudes)
+    values = np.empty((order + 1, len(nodes), len(spans), coefficients.shape[-1]))
+    for side, at in sides:       # each node from its own half's coefficients only
+        values[:, at] = np.tensordot(matrices[:, at], coefficients[:, side, spans],
+                                     axes=(2, 0))
     return list(values.reshape(order + 1, len(i), coefficients.shape[-1]))
 
 
 @functools.lru_cache(maxsize=64)
 def _node_matrices(nodes, terms, order, magnitudes):
-    """(M, side): M[m] @ (a span's coefficients on each node's side, PPoly order) is the m-th
-    derivative at the nodes; side 1 for the nodes past the middle, taken from the span's end."""
+    """(M, sides): M[m] @ (a span's coefficients on each node's side, PPoly order) is the
+    m-th derivative at the nodes; sides: [(side, the nodes' indices on it)], side 1 for the
+    nodes past the middle, taken from the span's end."""
     nodes = np.array(nodes)
     side = (nodes > 0.5).astype(int)
     t = nodes - side
@@ -752,7 +758,7 @@ def _node_matrices(nodes, terms, order, magnitudes):
         falling = np.array([math.perm(int(p), m) for p in power], dtype=float)
         matrices[m] = np.where(power >= m, falling * t[:, None] ** np.maximum(power - m, 0),
                                0.0)
-    return matrices, side
+    return matrices, [(k, np.flatnonzero(side == k)) for k in (0, 1) if (side == k).any()]
 
 
 def _horner(c, tau, derivatives):
