@@ -102,10 +102,12 @@ def main():
         feature.Shape = wavy_edge(i)
         sources.append(feature)
     results = {}
-    for colouring, markers in (("none", False), ("alpha", True)):
+    # One comb at a time in the document (a recompute after the sources move recomputes
+    # every comb on them): alpha first, removed, then none, kept for the baseline below.
+    for colouring, markers in (("alpha", True), ("none", False)):
         comb = make_comb(sources, per_span=args.per_span, refine=False, colouring=colouring,
                          markers=markers)
-        offsets = iter(range(10 ** 6))
+        offsets = iter(range(1, 10 ** 6))   # (0 would leave the sources where they are)
 
         def move_sources():     # a new Placement: every curve changes, no field is reused
             shift = next(offsets) * 1e-3
@@ -120,6 +122,8 @@ def main():
         warm, _ = best_time(doc.recompute, args.repeats, change_scale)
         results[colouring] = (cold, warm, comb)
         comb.AutoScale = True
+        if colouring == "alpha":
+            doc.removeObject(comb.Name)
         doc.recompute()
     comb = results["none"][2]
     teeth = comb.ToothCount
