@@ -43,6 +43,20 @@ def wavy_bspline(spans):
     return curve
 
 
+def sketch_edges(count, spans=10):
+    """count cubic B-splines of `spans` spans in rows, like the curves of a large sketch."""
+    result = []
+    for k in range(count):
+        row, column = divmod(k, 20)
+        points = [FreeCAD.Vector(column * 60 + 5 * i,
+                                 row * 15 + 3 * math.sin(0.9 * i + k) + math.sin(2.3 * i), 0)
+                  for i in range(spans + 1)]
+        curve = Part.BSplineCurve()
+        curve.interpolate(points)
+        result.append(curve.toShape())
+    return result
+
+
 def best_time(job, repeats):
     best, result = math.inf, None
     for _ in range(repeats):

@@ -16,7 +16,6 @@ a cProfile of that job (also saved beside the result, as bench-gui.pstats).
 """
 import cProfile
 import json
-import math
 import os
 import pstats
 import sys
@@ -34,23 +33,10 @@ SLIDER_STEPS = 5
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULT = os.environ.get("FA_BENCH_RESULT", os.path.join(ROOT, "test-output", "bench-gui.json"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # FreeCAD runs us as a file
+from bench_analyze import sketch_edges  # noqa: E402
 from table import record  # noqa: E402
 
 TARGETS = {"analyze": 0.5, "comb create": 0.5, "slider step": 0.1}   # seconds, issue 10
-
-
-def edges(count):
-    """count cubic B-splines of SPANS spans in rows, like the curves of a large sketch."""
-    result = []
-    for k in range(count):
-        row, column = divmod(k, 20)
-        points = [FreeCAD.Vector(column * 60 + 5 * i,
-                                 row * 15 + 3 * math.sin(0.9 * i + k) + math.sin(2.3 * i), 0)
-                  for i in range(SPANS + 1)]
-        curve = Part.BSplineCurve()
-        curve.interpolate(points)
-        result.append(curve.toShape())
-    return result
 
 
 def settled():
@@ -78,7 +64,7 @@ def timed(job, name=None):
 def run():
     document = FreeCAD.newDocument("BenchGui")
     source = document.addObject("Part::Feature", "Curves")
-    source.Shape = Part.Compound(edges(EDGES))
+    source.Shape = Part.Compound(sketch_edges(EDGES, SPANS))
     document.recompute()
     FreeCADGui.activateWorkbench("AestheticWorkbench")
     FreeCADGui.SendMsgToActiveView("ViewFit")

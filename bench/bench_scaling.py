@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 import Part  # noqa: E402
 
 import freecad_aesthetic as fa  # noqa: E402
-from bench_analyze import best_time, wavy_bspline  # noqa: E402
+from bench_analyze import best_time, sketch_edges, wavy_bspline  # noqa: E402
 from table import record  # noqa: E402
 
 PER_SPAN_TARGET = 10.0     # microseconds per span, issue 10
@@ -45,17 +45,6 @@ def rational_3d(curve, seed=3):
     lifted.buildFromPolesMultsKnots(poles, curve.getMultiplicities(), curve.getKnots(), False,
                                     curve.Degree, weights)
     return lifted
-
-
-def small_edges(count=200, spans=10):
-    edges = []
-    for k in range(count):
-        points = [FreeCAD.Vector(5 * i, 3 * math.sin(0.9 * i + k) + math.sin(2.3 * i), 0)
-                  for i in range(spans + 1)]
-        curve = Part.BSplineCurve()
-        curve.interpolate(points)
-        edges.append(curve.toShape())
-    return edges
 
 
 def main():
@@ -98,7 +87,7 @@ def main():
     record("analyze(), rational 3-D vs planar polynomial, 1000 spans", rational * 1e3,
            flat * 1e3, RATIONAL_3D_TARGET)
 
-    edges = small_edges()
+    edges = sketch_edges(200)
     fa.analyze_many(edges)
     together, _ = best_time(lambda: fa.analyze_many(edges), args.repeats)
     alone, _ = best_time(lambda: [fa.analyze(e) for e in edges], args.repeats)
