@@ -56,6 +56,7 @@ bench: install
 	@mkdir -p test-output && rm -f $(BENCH_ROWS)
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_analyze.py
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_scaling.py
+	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_joins.py
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_comb.py
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
 	@# pyclothoids (the LAC baseline) is a bench-only dependency, in a venv of its own.

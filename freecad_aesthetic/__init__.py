@@ -8,6 +8,8 @@ The macro API::
     rep.extrema, rep.inflections, rep.pieces, rep.is_monotone
     rep.curvature(u), rep.alpha(u), rep.summary()
     reps = fa.analyze_many(edges)   # the same for many edges at once, several times faster
+    for j in fa.joins(sketch):      # continuity where the edges meet, chained by shared ends
+        j.edges, j.continuity, j.gap, j.angle, j.curvature, j.curvature_jump, j.dkappa_ds
 
     seg = fa.tcubic_hermite(p0, t0, p1, t1, a=None, c=None)   # G1 Hermite T-cubic segment
     seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
@@ -37,7 +39,7 @@ scipy and can say what is missing.
 from . import arguments
 
 __version__ = "0.1.0"
-__all__ = ["analyze", "analyze_many", "analyze_nurbs", "CurvatureReport", "make_comb", "tcubic_hermite",
+__all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "InfeasibleHermite"]
 
@@ -76,6 +78,20 @@ def analyze_many(edges, names=None):
                          "edges: give one name (or None) per edge, or names=None")
     return analyze_shapes(edges, [arguments.name("analyze_many", n, optional=True)
                                   for n in names])
+
+
+def joins(source, tolerances=None):
+    """The joins of the edges of `source`, ordered into chains by shared ends: a list of Join
+    (.edges in chain order, .point, .gap, .angle in radians, .curvature (before, after),
+    .curvature_jump (relative), .dkappa_ds (before, after), .continuity 'none' | 'G0' | 'G1'
+    | 'G2' | 'G3'), chain by chain (a closed chain has as many joins as edges), then every
+    junction of three or more edges and every gap between free ends (continuity 'none').
+    source: a Part shape (a wire, ...), a list of Part edges, a document object (a sketch),
+    (object, ["Edge1", ...]) or a list of such.  tolerances: None or a dict of position
+    (model units, default 0.001), angle (radians, 0.016 deg), curvature (relative jump,
+    0.005), slope (relative jump of dkappa/ds, 0.05); see freecad_aesthetic.core.joins."""
+    from .fc.joins import joins as find
+    return find(source, tolerances)
 
 
 def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):

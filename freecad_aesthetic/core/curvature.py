@@ -280,6 +280,33 @@ class CurvatureField:
         """(kappa, g, g', h, ds/dtau) at v from one evaluation of the derivatives."""
         return self._local_at(*self._locate_spans(v))
 
+    def curvature_slope(self, v):
+        """d kappa / ds at v along increasing v (signed like `curvature` on a planar curve,
+        d |kappa| / ds on a 3-D one; 0 on a straight span and where |kappa| has no
+        derivative: a 3-D curve's zero of kappa), from the first three derivatives of r:
+        with c = r' x r'' and q = r'.r', dkappa/ds = (c' q - 1.5 c q') / q^3."""
+        i, tau = self._locate_spans(v)
+        r = self._derivatives(i, tau, 3)
+        q, q1 = _dot_values(r[1], r[1]), 2 * _dot_values(r[1], r[2])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            if self.planar:
+                c, c1 = _cross_values(r[1], r[2]), _cross_values(r[1], r[3])
+            else:
+                cross = np.cross(r[1], r[2])
+                c = np.sqrt(_dot_values(cross, cross))
+                c1 = _dot_values(cross, np.cross(r[1], r[3])) / c
+            slope = (c1 * q - 1.5 * c * q1) / (q ** 3 * self.size ** 2)
+        return np.where(self.straight[i] | ~np.isfinite(slope), 0.0, slope)
+
+    def end_tangent(self, end):
+        """Unit tangent at the start (end 0) or the end (end 1) along increasing v, a
+        3-vector in the curve's coordinates: the one-sided limit (`_end_tangent`), also where
+        r' vanishes there."""
+        local = self._end_tangent(np.array([0 if end == 0 else self.spans - 1]), float(end))[0]
+        direction = self._transform[0] @ local
+        direction = np.append(direction, 0.0) if len(direction) == 2 else direction
+        return direction / np.linalg.norm(direction)
+
     def speed(self, v):
         """ds/dtau, the arc length per unit of span-space parameter."""
         return self._speed_at(*self._locate_spans(v))

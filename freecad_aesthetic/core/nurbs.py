@@ -106,6 +106,18 @@ class NurbsCurve:
         return cls(p, flat, poles[wrap], weights[wrap], domain=domain,
                    closed=math.isclose(width, period, rel_tol=1e-12))
 
+    def windowed(self):
+        """The same curve on its domain with only the knots and poles that act there: a trim
+        of a long curve (an edge of a face's boundary) then costs what its own spans cost."""
+        p, (lo, hi) = self.degree, self._domain
+        first = max(p, int(np.searchsorted(self.knots, lo, side="right")) - 1)
+        last = min(len(self.poles) - 1, int(np.searchsorted(self.knots, hi, side="left")) - 1)
+        if first == p and last == len(self.poles) - 1:
+            return self
+        return NurbsCurve(p, self.knots[first - p:last + p + 2], self.poles[first - p:last + 1],
+                          self.weights[first - p:last + 1], self.closed, self.origin,
+                          self._domain)
+
     @property
     def domain(self):
         return self._domain

@@ -77,6 +77,13 @@ class OffsetField:
     def log_derivatives(self, v):
         return self.local(v)[1:4]
 
+    def curvature_slope(self, v):
+        """kappa_o = kappa / f and ds_o = f ds give dkappa_o / ds_o = (dkappa / ds) / f^3."""
+        return self.basis.curvature_slope(v) / self._f(self.basis.curvature(v)) ** 3
+
+    def end_tangent(self, end):
+        return self.basis.end_tangent(end)     # f > 0: the offset runs along its basis
+
     def speed(self, v):
         return self._f(self.basis.curvature(v)) * self.basis.speed(v)
 

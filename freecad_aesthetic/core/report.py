@@ -204,6 +204,16 @@ class CurvatureReport:
         """Pointwise LCG slope at u; nan where undefined (extrema, arcs, lines)."""
         return lcg.pointwise_alpha(self.field, self._v(u))
 
+    def curvature_slope(self, u):
+        """d kappa / ds at u, along increasing u: signed like `curvature` on a planar curve,
+        d |kappa| / ds otherwise (1 / length^2)."""
+        return self.field.curvature_slope(self._v(u))
+
+    def end_tangents(self):
+        """(unit tangent at the start, at the end) along increasing u, 3-vectors: one-sided
+        limits, so defined also where r' vanishes at an end (coincident end poles)."""
+        return self.field.end_tangent(0), self.field.end_tangent(1)
+
     def arc_length(self, u):
         """Arc length from the start of the curve to u."""
         return self.field.arc_length(self._v(u))

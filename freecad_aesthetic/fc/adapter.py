@@ -120,7 +120,7 @@ def _arrays(curve, first, last):
                          f"[{curve.FirstParameter!r}, {curve.LastParameter!r}]")
     domain = (min(max(start, lo), hi), max(min(end, hi), lo))
     nurbs = NurbsCurve.from_knots_and_multiplicities(degree, knots, mults, poles, weights,
-                                                     periodic, periods, domain)
+                                                     periodic, periods, domain).windowed()
     if shift == 0.0:
         return nurbs, None, None
     return nurbs, lambda u: np.asarray(u, dtype=float) - shift, \
@@ -226,6 +226,29 @@ def edges_of(obj, subnames=None):
                              f"{len(shape.Edges)} edges): did its shape change?")
         result.append((f"{obj.Label}.{sub}", shape.getElement(sub)))
     return result
+
+
+def source_links(source, where="make_comb"):
+    """LinkSubList value of a macro API source (make_comb's, the Analyze command's): an
+    object, (object, names) with names a string or a sequence of them, or a list of such."""
+    if isinstance(source, FreeCAD.DocumentObject):
+        return [source]
+    if isinstance(source, tuple) and len(source) == 2 and isinstance(
+            source[0], FreeCAD.DocumentObject) and _names(source[1]) is not None:
+        return [(source[0], _names(source[1]))]
+    if isinstance(source, (list, tuple)) and source:
+        return [link for item in source for link in source_links(item, where)]
+    raise TypeError(f"{where} needs a document object, (object, ['Edge1', ...]) or a list of "
+                    f"them, got {source!r}; for a bare Part edge, Part.show(edge) first")
+
+
+def _names(names):
+    """Sub-element names as a list: from one string or a sequence of them; None otherwise."""
+    if isinstance(names, str):
+        return [names]
+    if isinstance(names, (list, tuple)) and all(isinstance(n, str) for n in names):
+        return list(names)
+    return None
 
 
 def container_placement(obj):

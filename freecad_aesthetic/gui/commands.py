@@ -44,8 +44,8 @@ def source_text(pairs):
 
 
 def source_pairs(source):
-    """[(object, [names])] of a macro API source (`objects.comb.source_links`' forms)."""
-    from ..objects.comb import source_links
+    """[(object, [names])] of a macro API source (`fc.adapter.source_links`' forms)."""
+    from ..fc.adapter import source_links
     return [link if isinstance(link, tuple) else (link, [])
             for link in source_links(source, "analyze_sources")]
 

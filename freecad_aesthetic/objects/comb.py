@@ -28,7 +28,8 @@ import Part
 from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
                          principal_diagonal, size_points, tooth_colours as _tooth_colours)
 from ..core.curvature import fields as curvature_fields
-from ..fc.adapter import container_placement, curve_and_range, edges_of, to_nurbs
+from ..fc.adapter import (container_placement, curve_and_range, edges_of, source_links,
+                          to_nurbs)
 from .. import arguments
 from .base import FeatureProxy, progress, recompute_alone, transaction
 
@@ -333,29 +334,6 @@ def tooth_colours(comb):
     """RGB rows (in [0, 1]) for the comb's teeth by its Colouring; None for 'None'."""
     return _tooth_colours(np.array(comb.ToothAlphas), np.array(comb.ToothTrends),
                           comb.Colouring.lower())
-
-
-def source_links(source, where="make_comb"):
-    """LinkSubList value of a macro API source (make_comb's, the Analyze command's): an
-    object, (object, names) with names a string or a sequence of them, or a list of such."""
-    if isinstance(source, FreeCAD.DocumentObject):
-        return [source]
-    if isinstance(source, tuple) and len(source) == 2 and isinstance(
-            source[0], FreeCAD.DocumentObject) and _names(source[1]) is not None:
-        return [(source[0], _names(source[1]))]
-    if isinstance(source, (list, tuple)) and source:
-        return [link for item in source for link in source_links(item, where)]
-    raise TypeError(f"{where} needs a document object, (object, ['Edge1', ...]) or a list of "
-                    f"them, got {source!r}; for a bare Part edge, Part.show(edge) first")
-
-
-def _names(names):
-    """Sub-element names as a list: from one string or a sequence of them; None otherwise."""
-    if isinstance(names, str):
-        return [names]
-    if isinstance(names, (list, tuple)) and all(isinstance(n, str) for n in names):
-        return list(names)
-    return None
 
 
 def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, spacing=None,

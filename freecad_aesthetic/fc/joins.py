@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""Joins of FreeCAD edges: the edges of a source in global coordinates, analysed together
+(`analyze_many`), their ends taken from the exact analysis, chained and judged by
+`core.joins`."""
+import numpy as np
+import Part
+
+from .. import arguments
+from ..core.joins import TOLERANCES, EdgeEnds, all_joins
+from .adapter import analyze_shapes, container_placement, edges_of, source_links
+
+SOURCE = ("a Part shape (a wire, a compound), a list of Part edges, a document object (a "
+          "sketch, a Part feature), (object, ['Edge1', ...]) or a list of such")
+
+
+def labelled_edges(source, where="joins"):
+    """[(name, edge)] of a joins source, in global coordinates: Part shapes give 'Edge1', ...
+    in order; objects give 'Label.EdgeN' (an object inside a Part or Body is placed by its
+    containers).  Degenerated edges (a sphere's poles) have no curve and are left out."""
+    shapes = [source] if isinstance(source, Part.Shape) else source
+    if isinstance(shapes, (list, tuple)) and shapes and all(
+            isinstance(s, Part.Shape) for s in shapes):
+        edges = [e for s in shapes for e in s.Edges if not e.Degenerated]
+        return [(f"Edge{k + 1}", e) for k, e in enumerate(edges)]
+    try:
+        links = source_links(source, where)
+    except TypeError:
+        raise TypeError(f"{where}: source must be {SOURCE}, got {source!r}") from None
+    named = []
+    for link in links:
+        obj, names = link if isinstance(link, tuple) else (link, [])
+        placement = container_placement(obj)
+        for name, edge in edges_of(obj, names or None):
+            if edge.Degenerated:
+                continue
+            if not placement.isIdentity():
+                edge = edge.copy()
+                edge.Placement = placement.multiply(edge.Placement)
+            named.append((name, edge))
+    return named
+
+
+def edge_ends(report):
+    """core.joins.EdgeEnds of a CurvatureReport: its curve's ends, exactly."""
+    u = np.array(report.domain)
+    points = report.points(u)
+    start, end = report.end_tangents()
+    return EdgeEnds(tuple(map(tuple, points.tolist())), (tuple(start), tuple(end)),
+                    tuple(report.curvature(u).tolist()),
+                    tuple(report.curvature_slope(u).tolist()), report.normal,
+                    report.is_straight)
+
+
+def joins(source, tolerances=None):
+    """[core.joins.Join] of the edges of `source` (see `labelled_edges`), chain by chain, then
+    the junctions and the gaps; tolerances: a dict overriding TOLERANCES' entries."""
+    where = "joins"
+    tolerances = arguments.tolerance(where, tolerances, TOLERANCES)
+    named = labelled_edges(source, where)
+    if not named:
+        raise ValueError(f"{where}: the source has no edges")
+    return joins_of(named, tolerances)
+
+
+def joins_of(named, tolerances=None):
+    """`joins` of [(name, edge)]; ValueError naming an edge that cannot be analysed."""
+    reports = analyze_shapes([edge for _, edge in named], [name for name, _ in named])
+    for (name, _), report in zip(named, reports):
+        if isinstance(report, Exception):
+            raise ValueError(f"joins: cannot analyse {name}: {report}")
+    return all_joins([edge_ends(r) for r in reports], [name for name, _ in named], tolerances)
