@@ -202,9 +202,12 @@ class CurvatureField:
         return i + (u - self.breaks[i]) / self.span_lengths[i]
 
     def to_parameter(self, v):
+        """Curve parameters of span-space positions, inside their span's knots (a span's end
+        is its knot exactly, not a rounding past it, where the curve is undefined)."""
         v = np.asarray(v, dtype=float)
         i = np.clip(np.floor(v).astype(int), 0, self.spans - 1)
-        return self.breaks[i] + (v - i) * self.span_lengths[i]
+        return np.clip(self.breaks[i] + (v - i) * self.span_lengths[i], self.breaks[i],
+                       self.breaks[i + 1])
 
     # -- pointwise quantities (in span space) ----------------------------------------------
     def _locate_spans(self, v):

@@ -45,14 +45,16 @@ PLANE_RTOL = 1e-9          # of the size: a chain this close to one plane is pla
 @dataclass(frozen=True)
 class EdgeEnds:
     """What a join needs of one edge, along its own parameter: end points, unit tangents,
-    curvatures and their slopes at (start, end), and the plane normal its curvature is
-    signed against (None: unsigned, a 3-D edge; a straight edge has curvature 0 anyway)."""
+    curvatures and their slopes at (start, end), the plane normal its curvature is signed
+    against (None: unsigned, a 3-D edge; a straight edge has curvature 0 anyway), and its
+    size (the scale of the floors: a closed edge's ends are one point)."""
     points: tuple
     tangents: tuple
     curvatures: tuple
     slopes: tuple
     normal: tuple
     straight: bool
+    size: float
 
 
 @dataclass(frozen=True)
@@ -249,7 +251,8 @@ def all_joins(edges, names, tolerances=None):
     chain in order, then the junctions, then the gaps."""
     tolerances = tolerances_with(tolerances)
     ends = [e.points for e in edges]
-    size = max(float(np.linalg.norm(np.ptp(np.reshape(ends, (-1, 3)), axis=0))), 1e-300)
+    size = max(float(np.linalg.norm(np.ptp(np.reshape(ends, (-1, 3)), axis=0))),
+               *(e.size for e in edges))
     found, junctions, gaps = chains(ends, tolerances["position"])
     result = [j for chain in found for j in chain_joins(edges, names, chain, tolerances, size)]
     result += [junction([names[k] for k, _ in meeting],

@@ -45,10 +45,12 @@ def edge_ends(report):
     u = np.array(report.domain)
     points = report.points(u)
     start, end = report.end_tangents()
+    if not (np.all(np.isfinite(points)) and np.all(np.isfinite([start, end]))):
+        raise ValueError(f"the ends of {report.name} cannot be evaluated")
     return EdgeEnds(tuple(map(tuple, points.tolist())), (tuple(start), tuple(end)),
                     tuple(report.curvature(u).tolist()),
                     tuple(report.curvature_slope(u).tolist()), report.normal,
-                    report.is_straight)
+                    report.is_straight, report.field.size)
 
 
 def joins(source, tolerances=None):
@@ -68,4 +70,5 @@ def joins_of(named, tolerances=None):
     for (name, _), report in zip(named, reports):
         if isinstance(report, Exception):
             raise ValueError(f"joins: cannot analyse {name}: {report}")
-    return all_joins([edge_ends(r) for r in reports], [name for name, _ in named], tolerances)
+    ends = [edge_ends(r) for r in reports]
+    return all_joins(ends, [name for name, _ in named], tolerances)

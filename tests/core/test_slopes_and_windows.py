@@ -77,3 +77,13 @@ def test_a_window_keeps_the_trimmed_curve_and_only_its_own_poles():
         np.testing.assert_allclose([e.u for e in part.extrema], [e.u for e in whole.extrema],
                                    rtol=0, atol=1e-10)
     assert NurbsCurve(degree, knots, poles).windowed().poles is poles     # nothing to cut
+
+
+def test_the_end_of_the_domain_is_a_point_of_the_curve_not_a_rounding_past_it():
+    """lo + (hi - lo) rounds past hi for these ends (an OCC line converted to NURBS in a
+    real STEP file): the curve is undefined there, and its end point came out NaN."""
+    lo, hi = -1.7478700666634113, 1.7478700666634088
+    assert lo + (hi - lo) > hi
+    report = CurvatureReport(NurbsCurve(1, [lo, lo, hi, hi], [[0.0, 0, 0], [2, 1, 0]]))
+    np.testing.assert_allclose(report.points(np.array([lo, hi])), [[0, 0, 0], [2, 1, 0]],
+                               rtol=0, atol=1e-14)

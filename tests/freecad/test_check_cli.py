@@ -13,7 +13,7 @@ import Part
 import pytest
 
 from freecad_aesthetic import check
-from helpers import REPO
+from helpers import CORPUS, REPO
 
 V = FreeCAD.Vector
 
@@ -103,3 +103,13 @@ def test_an_fcstd_document_is_checked_object_by_object(tmp_path):
     assert {e["name"].split(".")[0] for e in result["edges"]} == {"Profile"}
     assert sorted(j["continuity"] for j in result["joins"]) == ["G0", "G1", "G1"]
     assert os.path.exists(path)
+
+
+def test_a_real_step_file_is_checked_whole(tmp_path):
+    """bug32596_abc_0_13.step: 230 edges, lines converted to NURBS whose domain end rounded
+    past the last knot (their end points were NaN, and the chain's plane failed)."""
+    path = os.path.join(CORPUS, "bug32596_abc_0_13.step")
+    assert check.main([path, "--json", str(tmp_path / "abc.json")]) == 0
+    (result,) = json.load(open(tmp_path / "abc.json"))["files"]
+    assert len(result["edges"]) > 200 and all("error" not in j for j in result["joins"])
+    assert all(all(map(math.isfinite, j["point"])) for j in result["joins"])
