@@ -10,6 +10,7 @@ The macro API::
     reps = fa.analyze_many(edges)   # the same for many edges at once, several times faster
     for j in fa.joins(sketch):      # continuity where the edges meet, chained by shared ends
         j.edges, j.continuity, j.gap, j.angle, j.curvature, j.curvature_jump, j.dkappa_ds
+    check = fa.make_continuity_check(sketch)   # the same as a parametric document object
 
     seg = fa.tcubic_hermite(p0, t0, p1, t1, a=None, c=None)   # G1 Hermite T-cubic segment
     seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
@@ -39,7 +40,7 @@ scipy and can say what is missing.
 from . import arguments
 
 __version__ = "0.1.0"
-__all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "CurvatureReport", "make_comb", "tcubic_hermite",
+__all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "make_continuity_check", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "InfeasibleHermite"]
 
@@ -92,6 +93,18 @@ def joins(source, tolerances=None):
     0.005), slope (relative jump of dkappa/ds, 0.05); see freecad_aesthetic.core.joins."""
     from .fc.joins import joins as find
     return find(source, tolerances)
+
+
+def make_continuity_check(source, tolerances=None, name="ContinuityCheck"):
+    """A parametric ContinuityCheck document object on `source` (a document object, (object,
+    ["Edge1", ...]) or a list of such): fa.joins' results as properties (JoinEdges,
+    JoinClasses, JoinPoints, JoinGaps, JoinAngles in degrees, JoinCurvatureJumps and
+    JoinSlopeJumps in per cent), recomputed with its sources and saved with the file;
+    tolerances as fa.joins' (the object keeps them as PositionTolerance, AngleTolerance in
+    degrees, CurvatureTolerance and SlopeTolerance in per cent).  See
+    freecad_aesthetic.objects.continuity."""
+    from .objects.continuity import make_continuity_check as make
+    return make(source, tolerances, name)
 
 
 def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):

@@ -16,7 +16,8 @@ At a join from edge a (its end, along the chain) to edge b (its start):
     curvature       (kappa_a, kappa_b), signed against the chain's plane normal when the whole
                     chain lies in one plane, else |kappa|
     curvature_jump  |kappa_b - kappa_a| / max(|kappa_a|, |kappa_b|) (0 when both are zero)
-    dkappa_ds       (kappa_s before, after), along the chain
+    dkappa_ds       (kappa_s before, after), along the chain; dkappa_ds_jump relative, like
+                    the curvature's
 
 and the continuity is the first condition that fails, in this order: gap > position ->
 'none'; angle > angle -> 'G0'; curvature_jump > curvature -> 'G1'; the dkappa/ds jump (relative
@@ -68,6 +69,7 @@ class Join:
     curvature_jump: float  # relative
     dkappa_ds: tuple       # (before, after)
     continuity: str        # 'none' | 'G0' | 'G1' | 'G2' | 'G3'
+    dkappa_ds_jump: float  # relative, like curvature_jump
 
     def __str__(self):
         if len(self.edges) > 2:
@@ -216,7 +218,7 @@ def join(names, before, after, tolerances, size):
     else:
         continuity = "G3"
     return Join(tuple(names), tuple(map(float, p)), gap, angle, (float(k0), float(k1)),
-                float(jump), (float(s0), float(s1)), continuity)
+                float(jump), (float(s0), float(s1)), continuity, float(slope_jump))
 
 
 def _relative(a, b, floor):
@@ -232,7 +234,7 @@ def junction(names, points):
     spread = float(np.max(np.linalg.norm(points - points[0], axis=1)))
     nan = math.nan
     return Join(tuple(names), tuple(map(float, points[0])), spread, nan, (nan, nan), nan,
-                (nan, nan), "none")
+                (nan, nan), "none", nan)
 
 
 def chain_joins(edges, names, chain, tolerances, size):

@@ -242,6 +242,12 @@ def source_links(source, where="make_comb"):
                     f"them, got {source!r}; for a bare Part edge, Part.show(edge) first")
 
 
+def links_document(links):
+    """The document of the first of `source_links`' links (where a make_* adds its object)."""
+    first = links[0]
+    return (first if isinstance(first, FreeCAD.DocumentObject) else first[0]).Document
+
+
 def _names(names):
     """Sub-element names as a list: from one string or a sequence of them; None otherwise."""
     if isinstance(names, str):

@@ -28,8 +28,8 @@ import Part
 from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
                          principal_diagonal, size_points, tooth_colours as _tooth_colours)
 from ..core.curvature import fields as curvature_fields
-from ..fc.adapter import (container_placement, curve_and_range, edges_of, source_links,
-                          to_nurbs)
+from ..fc.adapter import (container_placement, curve_and_range, edges_of, links_document,
+                          source_links, to_nurbs)
 from .. import arguments
 from .base import FeatureProxy, progress, recompute_alone, transaction
 
@@ -372,8 +372,7 @@ def make_comb(source, scale=None, mode="curvature", side="convex", per_span=20, 
     refine, envelope, markers = (arguments.flag(where, n, v) for n, v in (
         ("refine", refine), ("envelope", envelope), ("markers", markers)))
     name = arguments.name(where, name)
-    first = links[0]
-    document = (first if isinstance(first, FreeCAD.DocumentObject) else first[0]).Document
+    document = links_document(links)
     with transaction(document, name):
         obj = document.addObject("Part::FeaturePython", name)
         CurvatureComb(obj)
