@@ -38,7 +38,7 @@ TOLERANCES = {"position": 1e-3,                  # model units (mm)
               "angle": math.radians(0.016),      # radians
               "curvature": 5e-3,                 # relative jump
               "slope": 5e-2}                     # relative jump of dkappa/ds
-GAP_SEARCH = 0.05          # free ends this close (of the edges' size) are a gap, not apart
+GAP_SEARCH = 0.01          # free ends this close (of the edges' size) are a gap, not apart
 STRAIGHT_KAPPA = 1e-9      # |kappa| x size below this is zero (curvature.STRAIGHT_KAPPA)
 PLANE_RTOL = 1e-9          # of the size: a chain this close to one plane is planar
 

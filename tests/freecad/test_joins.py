@@ -183,3 +183,50 @@ def test_bad_tolerances_raise_value_errors_naming_the_keys():
     with pytest.raises(ValueError, match="position"):
         fa.joins([line], tolerances={"position": -1})
     assert fa.joins([line]) == []
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_splines_cut_anywhere_join_as_their_continuity_says(seed):
+    """A seeded random B-spline (degree 2..5, rational or not, planar or 3-D, any scale) cut
+    at random parameters into pieces, shuffled and some reversed: one open chain whose joins
+    inside a span are G3 and at a knot of multiplicity 1 at least G(degree - 1) capped at G2,
+    with the curvature OCC gives at the cut on both sides.  The position tolerance is an
+    absolute length (0.001 mm by default): at these scales it is set to 1e-7 of the size."""
+    rng = np.random.default_rng(seed)
+    degree = int(rng.integers(2, 6))
+    count = degree + 1 + int(rng.integers(2, 8))
+    poles = rng.normal(size=(count, 3)) * 10.0 ** rng.uniform(-3, 3)
+    if seed % 2:
+        poles[:, 2] = 0.0
+    weights = list(rng.uniform(0.5, 2, count)) if seed % 3 == 0 else [1.0] * count
+    inner = count - degree + 1
+    knots = [0.0, *np.sort(rng.uniform(0.1, 0.9, inner - 2)), 1.0]
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([V(*p) for p in poles], [degree + 1, *[1] * (inner - 2),
+                                                           degree + 1], knots, False, degree,
+                                   weights)
+    cuts = sorted({*rng.uniform(0.05, 0.95, 3).round(6), float(knots[1])})
+    ends = [0.0, *cuts, 1.0]
+    pieces = [Part.Edge(curve, a, b) for a, b in zip(ends[:-1], ends[1:])]
+    order = rng.permutation(len(pieces))
+    given = [pieces[k].reversed() if k % 2 else pieces[k] for k in order]
+    scale = float(np.abs(poles).max())
+    found = fa.joins(given, tolerances={"position": 1e-7 * scale})
+    gaps = [j for j in found if j.continuity == "none"]    # the curve's own ends, if close
+    assert all(j.gap > 1e-7 * scale for j in gaps) and len(gaps) <= 1
+    found = [j for j in found if j not in gaps]
+    assert len(found) == len(cuts), [str(j) for j in found]
+    at_knot = {float(knots[1])}
+    for j in found:
+        u = min(cuts, key=lambda c: np.linalg.norm(np.array(tuple(curve.value(c))) - j.point))
+        assert j.gap <= 1e-9 * scale and j.angle < 1e-9
+        wanted = "G3" if u not in at_knot else ("G1" if degree == 2 else "G2")
+        assert CONTINUITY_ORDER.index(j.continuity) >= CONTINUITY_ORDER.index(wanted), str(j)
+        if degree == 2 and u in at_knot:
+            continue        # C1 there: the curvature jumps, OCC gives one side
+        kappa = curve.curvature(u)
+        np.testing.assert_allclose(np.abs(j.curvature), [kappa, kappa], rtol=1e-7,
+                                   atol=1e-9 / scale)
+
+
+CONTINUITY_ORDER = ("none", "G0", "G1", "G2", "G3")
