@@ -24,6 +24,8 @@ import math
 import os
 import sys
 
+from .core.joins import CONTINUITIES
+
 HTML_PLOTS = 20
 REQUIREMENTS = ("monotone", "g0", "g1", "g2", "g3")
 READABLE = (".step", ".stp", ".iges", ".igs", ".brep", ".brp", ".fcstd")
@@ -51,29 +53,31 @@ def shapes_of(path):
         shape = Part.Shape()
         shape.read(path)
         return [(os.path.basename(path), shape)]
+    from .fc.adapter import container_placement
     document = FreeCAD.openDocument(path, True)
     try:
-        return [(obj.Label, obj.Shape.copy()) for obj in document.Objects
-                if not getattr(obj, "Shape", None) is None and not obj.Shape.isNull()
-                and obj.Shape.Edges]
+        shapes = []
+        for obj in document.Objects:
+            if getattr(obj, "Shape", None) is None or obj.Shape.isNull() or not obj.Shape.Edges:
+                continue
+            shape = obj.Shape.copy()
+            shape.Placement = container_placement(obj).multiply(shape.Placement)
+            shapes.append((obj.Label, shape))
+        return shapes
     finally:
         FreeCAD.closeDocument(document.Name)
 
 
-def chains_of(shape, names):
-    """[(label, [(name, edge)])]: each face's wires, then the edges in no face (all of them
-    for a shape without faces); names: the edges' names by `hashCode` (the same edge in two
-    faces' wires is one edge of the shape)."""
-    def named(edges):
-        return [(names.get(e.hashCode(), f"Edge?{k + 1}"), e) for k, e in enumerate(edges)
-                if not e.Degenerated]
-    result = [(f"Face{f + 1}.Wire{w + 1}", named(wire.Edges))
+def chains_of(shape):
+    """[(label, [edge])]: each face's wires, then the edges in no face (all of them for a
+    shape without faces).  The same edge in two faces' wires is one edge of the shape, with
+    one `hashCode`."""
+    result = [(f"Face{f + 1}.Wire{w + 1}", wire.Edges)
               for f, face in enumerate(shape.Faces) for w, wire in enumerate(face.Wires)]
     in_faces = {e.hashCode() for face in shape.Faces for e in face.Edges}
-    free = [e for e in shape.Edges if e.hashCode() not in in_faces]
-    if free:
-        result.append(("free edges", named(free)))
-    return result
+    result.append(("free edges", [e for e in shape.Edges if e.hashCode() not in in_faces]))
+    return [(label, [e for e in edges if not e.Degenerated]) for label, edges in result
+            if any(not e.Degenerated for e in edges)]
 
 
 def edge_entry(name, edge, report):
@@ -133,10 +137,12 @@ def check_file(path, progress=lambda text: None):
         results = fa.analyze_many([e for _, e in named], [n for n, _ in named])
         edges += [edge_entry(n, e, r) for (n, e), r in zip(named, results)]
         reports += [r for r in results if not isinstance(r, Exception)]
-        names = {e.hashCode(): n for n, e in named}
-        for label, chain in chains_of(shape, names):
+        analysed = {e.hashCode(): (n, r) for (n, e), r in zip(named, results)}
+        for label, chain in chains_of(shape):
+            # The shape's own edges, whatever their orientation in a wire: analysed above.
+            names, chain_reports = zip(*(analysed[e.hashCode()] for e in chain))
             try:
-                found = joins_of(chain) if chain else []
+                found = joins_of(list(zip(names, chain)), reports=list(chain_reports))
             except ValueError as error:        # an edge of it cannot be analysed
                 joins.append({"chain": f"{shape_name}.{label}", "error": str(error)})
                 continue
@@ -153,10 +159,9 @@ def failures(result, requirements):
                       if "error" not in e and not e["monotone"]]
             continue
         wanted = "G" + requirement[1:]
-        order = ("none", "G0", "G1", "G2", "G3")
         found += [f"{' -> '.join(j['edges'])}: {j['continuity']}, {wanted} required"
                   for j in result["joins"] if "error" not in j
-                  and order.index(j["continuity"]) < order.index(wanted)]
+                  and CONTINUITIES.index(j["continuity"]) < CONTINUITIES.index(wanted)]
     return found
 
 
@@ -171,16 +176,13 @@ def table(result):
             f"{sum(len(e['extrema']) for e in edges)} extrema, "
             f"{sum(len(e['inflections']) for e in edges)} inflections); "
             f"{sum(classes.values())} joins: "
-            + (", ".join(f"{k} {classes[k]}" for k in ("none", "G0", "G1", "G2", "G3")
-                         if k in classes) or "none"))
+            + (", ".join(f"{k} {classes[k]}" for k in CONTINUITIES if k in classes)
+               or "none"))
 
 
 def html_page(results, reports):
     """A self-contained HTML report: the tables, the first HTML_PLOTS edges' plots."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from .plots import draw_analysis
+    from .plots import save_analysis_png
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Curvature check</title>"
              "<style>body{font-family:sans-serif}td,th{padding:2px 8px;text-align:left}"
              "</style></head><body><h1>Curvature check</h1>"]
@@ -205,11 +207,7 @@ def html_page(results, reports):
                          + "</tr>")
         parts.append("</table>")
     for report in reports[:HTML_PLOTS]:
-        figure = Figure(figsize=(15, 4.6), dpi=80, constrained_layout=True)
-        FigureCanvasAgg(figure)
-        draw_analysis(figure, report)
-        buffer = io.BytesIO()
-        figure.savefig(buffer, format="png")
+        buffer = save_analysis_png(io.BytesIO(), report, dpi=80)
         parts.append(f"<h3>{html.escape(report.name)}</h3><img alt='plots' src='data:image/"
                      f"png;base64,{base64.b64encode(buffer.getvalue()).decode()}'>")
     parts.append("</body></html>")

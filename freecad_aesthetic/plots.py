@@ -97,7 +97,8 @@ def side_by_side(figure):
 
 
 def save_analysis_png(path, reports, size=(15, 4.6), dpi=110, unit="mm", unit_size=1.0):
-    """Write draw_analysis's plots to a PNG file, headless (Agg canvas, no pyplot, no Qt)."""
+    """Write draw_analysis's plots to a PNG file (a path, or a binary file object such as
+    io.BytesIO), headless (Agg canvas, no pyplot, no Qt); returns path."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     figure = Figure(figsize=size, dpi=dpi, constrained_layout=True)

@@ -242,6 +242,36 @@ def source_links(source, where="make_comb"):
                     f"them, got {source!r}; for a bare Part edge, Part.show(edge) first")
 
 
+def placed_edges(links, frame=None):
+    """[(name, edge)] of `source_links`' links, each edge placed by its object's containers
+    (a Part, a Body) and then by `frame` (a Placement; None: global coordinates).
+    Degenerated edges (a sphere's poles) have no curve and are left out."""
+    named = []
+    for link in links:
+        obj, names = link if isinstance(link, tuple) else (link, [])
+        placement = container_placement(obj)
+        if frame is not None:
+            placement = frame.multiply(placement)
+        for name, edge in edges_of(obj, names or None):
+            if edge.Degenerated:
+                continue
+            if not placement.isIdentity():
+                edge = edge.copy()
+                edge.Placement = placement.multiply(edge.Placement)
+            named.append((name, edge))
+    return named
+
+
+def property_links(obj):
+    """An object's Sources (a LinkSubList) as `source_links`' links: (object, names), or the
+    object alone for all its edges ('' names all edges)."""
+    links = []
+    for linked, subnames in obj.Sources:
+        names = [name for name in subnames if name]
+        links.append((linked, names) if names else linked)
+    return links
+
+
 def links_document(links):
     """The document of the first of `source_links`' links (where a make_* adds its object)."""
     first = links[0]

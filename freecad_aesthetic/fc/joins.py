@@ -7,7 +7,7 @@ import Part
 
 from .. import arguments
 from ..core.joins import TOLERANCES, EdgeEnds, all_joins
-from .adapter import analyze_shapes, container_placement, edges_of, source_links
+from .adapter import analyze_shapes, placed_edges, source_links
 
 SOURCE = ("a Part shape (a wire, a compound), a list of Part edges, a document object (a "
           "sketch, a Part feature), (object, ['Edge1', ...]) or a list of such")
@@ -15,8 +15,7 @@ SOURCE = ("a Part shape (a wire, a compound), a list of Part edges, a document o
 
 def labelled_edges(source, where="joins"):
     """[(name, edge)] of a joins source, in global coordinates: Part shapes give 'Edge1', ...
-    in order; objects give 'Label.EdgeN' (an object inside a Part or Body is placed by its
-    containers).  Degenerated edges (a sphere's poles) have no curve and are left out."""
+    in order; objects give 'Label.EdgeN' (`adapter.placed_edges`)."""
     shapes = [source] if isinstance(source, Part.Shape) else source
     if isinstance(shapes, (list, tuple)) and shapes and all(
             isinstance(s, Part.Shape) for s in shapes):
@@ -26,18 +25,7 @@ def labelled_edges(source, where="joins"):
         links = source_links(source, where)
     except TypeError:
         raise TypeError(f"{where}: source must be {SOURCE}, got {source!r}") from None
-    named = []
-    for link in links:
-        obj, names = link if isinstance(link, tuple) else (link, [])
-        placement = container_placement(obj)
-        for name, edge in edges_of(obj, names or None):
-            if edge.Degenerated:
-                continue
-            if not placement.isIdentity():
-                edge = edge.copy()
-                edge.Placement = placement.multiply(edge.Placement)
-            named.append((name, edge))
-    return named
+    return placed_edges(links)
 
 
 def edge_ends(report):
@@ -64,9 +52,11 @@ def joins(source, tolerances=None):
     return joins_of(named, tolerances)
 
 
-def joins_of(named, tolerances=None):
-    """`joins` of [(name, edge)]; ValueError naming an edge that cannot be analysed."""
-    reports = analyze_shapes([edge for _, edge in named], [name for name, _ in named])
+def joins_of(named, tolerances=None, reports=None):
+    """`joins` of [(name, edge)]; ValueError naming an edge that cannot be analysed.
+    reports: their analyses (`analyze_shapes`' results) if already made."""
+    if reports is None:
+        reports = analyze_shapes([edge for _, edge in named], [name for name, _ in named])
     for (name, _), report in zip(named, reports):
         if isinstance(report, Exception):
             raise ValueError(f"joins: cannot analyse {name}: {report}")

@@ -28,8 +28,8 @@ import Part
 from ..core.comb import (MAX_PER_SPAN, CombCurve, auto_scale, envelope_polyline,
                          principal_diagonal, size_points, tooth_colours as _tooth_colours)
 from ..core.curvature import fields as curvature_fields
-from ..fc.adapter import (container_placement, curve_and_range, edges_of, links_document,
-                          source_links, to_nurbs)
+from ..fc.adapter import (container_placement, curve_and_range, links_document, placed_edges,
+                          property_links, source_links, to_nurbs)
 from .. import arguments
 from .base import FeatureProxy, progress, recompute_alone, transaction
 
@@ -220,22 +220,9 @@ def live_edit(comb):
 
 
 def source_edges(comb):
-    """The edges of the comb's Sources, in the comb's coordinates ('' names all edges of an
-    object).  Degenerated edges (a sphere's poles) have no curve and are left out."""
-    comb_frame = container_placement(comb).inverse()
-    edges = []
-    for linked, subnames in comb.Sources:
-        names = [name for name in subnames if name]
-        to_comb = comb_frame.multiply(container_placement(linked))
-        for name in names or [None]:
-            for _, edge in edges_of(linked, [name] if name else None):
-                if edge.Degenerated:
-                    continue
-                if not to_comb.isIdentity():
-                    edge = edge.copy()
-                    edge.Placement = to_comb.multiply(edge.Placement)
-                edges.append(edge)
-    return edges
+    """The edges of the comb's Sources, in the comb's coordinates."""
+    return [edge for _, edge in placed_edges(property_links(comb),
+                                              container_placement(comb).inverse())]
 
 
 def build(obj, entries, size, with_shape=True, last_auto=None, step=lambda: None):

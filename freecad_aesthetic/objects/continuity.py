@@ -21,8 +21,8 @@ import Part
 
 from .. import arguments
 from ..core.joins import TOLERANCES, tolerances_with
-from ..fc.adapter import links_document, source_links
-from ..fc.joins import joins_of, labelled_edges
+from ..fc.adapter import links_document, placed_edges, property_links, source_links
+from ..fc.joins import joins_of
 from .base import FeatureProxy, recompute_alone, transaction
 
 SOURCE_ERRORS = (ValueError, TypeError, IndexError, Part.OCCError)
@@ -69,7 +69,7 @@ class ContinuityCheck(FeatureProxy):
     def execute(self, obj):
         try:
             tolerances = object_tolerances(obj)
-            named = labelled_edges(sources_of(obj), "ContinuityCheck")
+            named = placed_edges(property_links(obj))
             if not named:
                 raise ValueError("no source edges: the linked objects were deleted, or none "
                                  "were given")
@@ -91,17 +91,6 @@ class ContinuityCheck(FeatureProxy):
             setattr(obj, name, values)
         obj.Shape = Part.Shape()
         self.report_problem(obj, "Continuity check", problem)
-
-
-def sources_of(obj):
-    """The Sources as a joins source: (object, names), or the object for all its edges."""
-    links = []
-    for linked, subnames in obj.Sources:
-        names = [name for name in subnames if name]
-        links.append((linked, names) if names else linked)
-    if not links:
-        raise ValueError("no source edges: the linked objects were deleted, or none were given")
-    return links
 
 
 def object_tolerances(obj):

@@ -9,6 +9,7 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from freecad_aesthetic.core.joins import CONTINUITIES
 
 V = FreeCAD.Vector
 Z = V(0, 0, 1)
@@ -221,12 +222,9 @@ def test_random_splines_cut_anywhere_join_as_their_continuity_says(seed):
         u = min(cuts, key=lambda c: np.linalg.norm(np.array(tuple(curve.value(c))) - j.point))
         assert j.gap <= 1e-9 * scale and j.angle < 1e-9
         wanted = "G3" if u not in at_knot else ("G1" if degree == 2 else "G2")
-        assert CONTINUITY_ORDER.index(j.continuity) >= CONTINUITY_ORDER.index(wanted), str(j)
+        assert CONTINUITIES.index(j.continuity) >= CONTINUITIES.index(wanted), str(j)
         if degree == 2 and u in at_knot:
             continue        # C1 there: the curvature jumps, OCC gives one side
         kappa = curve.curvature(u)
         np.testing.assert_allclose(np.abs(j.curvature), [kappa, kappa], rtol=1e-7,
                                    atol=1e-9 / scale)
-
-
-CONTINUITY_ORDER = ("none", "G0", "G1", "G2", "G3")
