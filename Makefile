@@ -75,4 +75,4 @@ bench: install
 # pyside6-lupdate is one).  A translator's AestheticCurves_<lang>.qm goes beside it.
 LUPDATE ?= pyside6-lupdate
 translations:
-	$(LUPDATE) $(wildcard freecad_aesthetic/gui/*.py) InitGui.py -ts translations/AestheticCurves.ts
+	$(LUPDATE) -no-obsolete $(wildcard freecad_aesthetic/gui/*.py) InitGui.py -ts translations/AestheticCurves.ts

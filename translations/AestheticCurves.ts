@@ -4,144 +4,118 @@
 <context>
     <name>Aesthetic</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="37"/>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="45"/>
+        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="17"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="46"/>
         <source>Curvature comb</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="42"/>
-        <source>Curvature comb: nothing selected. Select edges in the 3D view or objects in the tree.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="48"/>
-        <source>Curvature comb: skipped {}</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="50"/>
-        <source>Curvature comb: no edges to comb ({}).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="61"/>
-        <source>Curvature comb: {}</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="66"/>
-        <source>Curvature comb: no comb was made (see the Report view).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="74"/>
+        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="29"/>
         <source>Curvature comb: {}, {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="75"/>
+        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="30"/>
         <source>{} teeth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="76"/>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="143"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="107"/>
         <source>; {} skipped (see the Report view)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="26"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="27"/>
         <source>&lt;b&gt;Colour&lt;/b&gt;: hue from α (blue α → −∞, green, red α → +∞); light where |κ| increases, saturated where it decreases; grey where undefined.&lt;br&gt;&lt;b&gt;Marks&lt;/b&gt;: black ● max |κ|, black ■ min |κ|, magenta ● inflection.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="48"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="49"/>
         <source>Auto scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="49"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="50"/>
         <source>The tallest tooth is a fifth of the edges&apos; size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="54"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="55"/>
         <source>Tooth length per unit of the mode&apos;s quantity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="58"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="59"/>
         <source>Teeth up to 10x shorter or longer</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="60"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="61"/>
         <source>Flip side</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="61"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="62"/>
         <source>Teeth towards the centre of curvature (the concave side)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="75"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="76"/>
         <source>Refine</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="76"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="77"/>
         <source>More teeth where the curvature changes fast</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="78"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="79"/>
         <source>Envelope</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="79"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="80"/>
         <source>The curve through the tooth tips</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="80"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="81"/>
         <source>Markers</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="81"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="82"/>
         <source>Marks at the curvature extrema and inflections</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="86"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="87"/>
         <source>Scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="87"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="88"/>
         <source>Mode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="88"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="89"/>
         <source>Density</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="89"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="90"/>
         <source>Per span</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="90"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="91"/>
         <source>Spacing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="92"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="93"/>
         <source>Colouring</source>
         <translation type="unfinished"></translation>
     </message>
@@ -152,46 +126,66 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/commands.py" line="75"/>
-        <source>Analyze curvature</source>
+        <source>{}: nothing selected. Select edges in the 3D view or objects in the tree.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="79"/>
-        <source>Analyze curvature: nothing selected. Select edges in the 3D view or objects in the tree.</source>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="81"/>
+        <source>{}: skipped {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="128"/>
-        <source>Analyze curvature: {}</source>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="83"/>
+        <source>{}: no edges in the selection ({}).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="130"/>
-        <source>Analyze curvature: nothing to analyse. {}</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="131"/>
-        <source>The selection has no edges.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="134"/>
-        <source>Analyze curvature: drawing the plots</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="136"/>
-        <source>Analyze curvature: drawing the plots of {} edge(s)...</source>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="98"/>
+        <source>{}: nothing was made (see the Report view).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/commands.py" line="141"/>
+        <source>Analyze curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="145"/>
+        <source>Analyze curvature: nothing selected. Select edges in the 3D view or objects in the tree.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="196"/>
+        <source>Analyze curvature: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="198"/>
+        <source>Analyze curvature: nothing to analyse. {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="199"/>
+        <source>The selection has no edges.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="202"/>
+        <source>Analyze curvature: drawing the plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="204"/>
+        <source>Analyze curvature: drawing the plots of {} edge(s)...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="209"/>
         <source>Analyze curvature: {} edge(s), {} extremum(a), {} inflection(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="207"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="274"/>
         <source>Clear analysis: removed the analysis from {} view(s)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -295,6 +289,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="93"/>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="116"/>
         <source>{}: {}</source>
         <translation type="unfinished"></translation>
@@ -395,29 +390,177 @@
         <source>The curves for a = {} at the left map&apos;s c, painted in the maps&apos; colours</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_commands.py" line="18"/>
+        <source>Check continuity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_commands.py" line="29"/>
+        <source>Check continuity: {}, {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="25"/>
+        <source>Position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="27"/>
+        <source>Angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="28"/>
+        <source>Curvature jump</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="30"/>
+        <source>dκ/ds jump</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="32"/>
+        <source>Join</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="32"/>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <source>Gap (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <source>Angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <source>Δκ (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <source>Δκ′ (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
+        <source>gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
+        <source>G0 corner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="37"/>
+        <source>G1 tangent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="38"/>
+        <source>G2 curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="39"/>
+        <source>G3 curvature rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="40"/>
+        <source>junction of 3+ edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="58"/>
+        <source>Continuity check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="79"/>
+        <source>Class labels in the 3D view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="95"/>
+        <source>Pick a join to select it in the 3D view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="131"/>
+        <source>No joins: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="224"/>
+        <source>Joins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="231"/>
+        <source>No joins: the edges do not meet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="232"/>
+        <source>1 join: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="233"/>
+        <source>{} joins: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_viewprovider.py" line="192"/>
+        <source>Check continuity: close the open task panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Aesthetic_AnalyzeCurvature</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="179"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="246"/>
         <source>Analyze curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="180"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="247"/>
         <source>Curvature extrema, inflections, monotone pieces and their logarithmic curvature graph (slope alpha) of the selected edges, or of all edges of the selected objects</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Aesthetic_CheckContinuity</name>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_commands.py" line="39"/>
+        <source>Check continuity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/continuity_commands.py" line="40"/>
+        <source>The continuity (gap, G0, G1, G2, G3) at every join of the selected edges or objects, as a check that follows them: a coloured mark at each join and a table of gaps, angles and curvature jumps</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>Aesthetic_ClearAnalysis</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="197"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="264"/>
         <source>Clear analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="198"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="265"/>
         <source>Remove the painted curves and feature markers from the 3D views</source>
         <translation type="unfinished"></translation>
     </message>
@@ -425,12 +568,12 @@
 <context>
     <name>Aesthetic_CurvatureComb</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="86"/>
+        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="39"/>
         <source>Curvature comb</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="87"/>
+        <location filename="../freecad_aesthetic/gui/comb_commands.py" line="40"/>
         <source>A parametric curvature comb (teeth, envelope, markers at the curvature extrema and inflections) on the selected edges, or on all edges of the selected objects</source>
         <translation type="unfinished"></translation>
     </message>
@@ -477,12 +620,12 @@
 <context>
     <name>Workbench</name>
     <message>
-        <location filename="../InitGui.py" line="28"/>
+        <location filename="../InitGui.py" line="30"/>
         <source>Aesthetic analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../InitGui.py" line="29"/>
+        <location filename="../InitGui.py" line="31"/>
         <source>&amp;Aesthetic</source>
         <translation type="unfinished"></translation>
     </message>

@@ -39,3 +39,10 @@ def aesthetic_colours(alpha, trend):
     undefined = ~np.isfinite(hue) | (trend == 0)
     rgb[undefined] = UNDEFINED
     return rgb
+
+
+# Join classes (core.joins.CONTINUITIES and 'junction'), worst to best: the traffic-light order
+# of Rhino's and Alias's continuity checks, blue for the best (curvature-rate continuous).
+CONTINUITY_COLOURS = {"none": (0.85, 0.1, 0.1), "G0": (1.0, 0.5, 0.0),
+                      "G1": (0.95, 0.8, 0.0), "G2": (0.1, 0.7, 0.2), "G3": (0.15, 0.45, 1.0),
+                      "junction": (0.7, 0.2, 0.8)}

@@ -43,6 +43,71 @@ def source_text(pairs):
     return f"[{', '.join(references)}]"
 
 
+def selection_source(selection):
+    """(a make_* source as Python text (`source_text`), [problem]) for a getSelectionEx()
+    list: the picked edges of 3D-view selections, whole objects picked in the tree."""
+    pairs, problems = [], []
+    for item in selection:
+        obj = item.Object
+        edges = [name for name in item.SubElementNames if name.startswith("Edge")]
+        problems += [f"{obj.Label}.{name} is not an edge" for name in item.SubElementNames
+                     if not name.startswith("Edge")]
+        shape = getattr(obj, "Shape", None)
+        if edges:
+            pairs.append((obj, edges))
+        elif item.SubElementNames:
+            continue
+        elif shape is not None and not shape.isNull() and shape.Edges:
+            pairs.append((obj, []))
+        else:
+            problems.append(f"{obj.Label} has no edges")
+    return (source_text(pairs) if pairs else None), problems
+
+
+def make_from_selection(title, call):
+    """(object, [problem]): `call(source)`, the Python text of a make_* call of the macro API
+    on the source text (`selection_source`), run on the selected edges with FreeCADGui.doCommand (the macro recorder
+    writes it) in a transaction the caller's task panel closes; (None, [problem]) with a
+    message when there is nothing to make it of or the call refuses (nothing is left)."""
+    document = FreeCAD.ActiveDocument
+    selection = FreeCADGui.Selection.getSelectionEx()
+    if document is None or not selection:
+        tell(translate("Aesthetic", "{}: nothing selected. Select edges in the 3D view or "
+                       "objects in the tree.").format(title), warning=True)
+        return None, []
+    source, problems = selection_source(selection)
+    for problem in problems:
+        FreeCAD.Console.PrintWarning(
+            translate("Aesthetic", "{}: skipped {}").format(title, problem) + "\n")
+    if source is None:
+        tell(translate("Aesthetic", "{}: no edges in the selection ({}).").format(
+            title, "; ".join(problems)), warning=True)
+        return None, problems
+    before = set(document.Objects)
+    document.openTransaction(title)
+    try:
+        FreeCADGui.doCommand("import freecad_aesthetic as fa")
+        FreeCADGui.doCommand("fa." + call(source))
+    except Exception as error:       # whatever the make_* function refuses: say so
+        document.abortTransaction()
+        tell(translate("Aesthetic", "{}: {}").format(title, error), warning=True)
+        return None, problems
+    made = [o for o in document.Objects if o not in before]
+    if not made:
+        document.abortTransaction()
+        tell(translate("Aesthetic", "{}: nothing was made (see the Report view).").format(
+            title), warning=True)
+        return None, problems
+    FreeCADGui.Selection.clearSelection()
+    return made[0], problems
+
+
+def skipped_text(problems):
+    """The tail of a command's status message when part of the selection was skipped."""
+    return (translate("Aesthetic", "; {} skipped (see the Report view)").format(len(problems))
+            if problems else "")
+
+
 def source_pairs(source):
     """[(object, [names])] of a macro API source (`fc.adapter.source_links`' forms)."""
     from ..fc.adapter import source_links
@@ -143,8 +208,7 @@ def analyze_sources(source):
     inflections = sum(len(r.inflections) for r in reports)
     tell(translate("Aesthetic", "Analyze curvature: {} edge(s), {} extremum(a), {} "
                    "inflection(s)").format(len(reports), extrema, inflections)
-         + (translate("Aesthetic", "; {} skipped (see the Report view)").format(len(problems))
-            if problems else ""), warning=bool(problems))
+         + skipped_text(problems), warning=bool(problems))
     return reports
 
 

@@ -4,6 +4,8 @@ commands use for what they make.  The page, resources/ui/preferences.ui, writes 
 entries of the PARAMETERS group (its widgets' prefEntry names are the keys of DEFAULTS; a test
 holds the two together).  The macro API keeps its own documented defaults: a script gives the
 same result on every machine."""
+import math
+
 import FreeCAD
 
 PARAMETERS = "User parameter:BaseApp/Preferences/Mod/AestheticCurves"
@@ -18,6 +20,11 @@ DEFAULTS = {
     "LACColour": (0.15, 0.65, 0.3),            # and from the T-cubics
     "LACAlpha": -1.0,                          # the clothoid: the curve designers know
     "TCubicAuto": True,                        # the straightest LCG (paper 000's search)
+    # New continuity checks, in the units the page shows (fa.joins' defaults, TOLERANCES):
+    "JoinPositionTolerance": 0.001,            # mm
+    "JoinAngleTolerance": 0.016,               # degrees
+    "JoinCurvatureTolerance": 0.5,             # per cent of the larger curvature
+    "JoinSlopeTolerance": 5.0,                 # per cent of the larger dkappa/ds
 }
 
 
@@ -46,7 +53,11 @@ def marker_size():
 def colour(name):
     """(r, g, b) in 0..1 of a colour entry (Gui::PrefColorButton stores 0xRRGGBBAA)."""
     default = DEFAULTS[name]
-    packed = _group().GetUnsigned(name, _pack(default))
+    return rgb(_group().GetUnsigned(name, _pack(default)))
+
+
+def rgb(packed):
+    """(r, g, b) in 0..1 of a colour packed as 0xRRGGBBAA (FreeCAD's colour parameters)."""
     return tuple(((packed >> shift) & 0xFF) / 255 for shift in (24, 16, 8))
 
 
@@ -56,6 +67,18 @@ def lac_alpha():
 
 def tcubic_auto():
     return _group().GetBool("TCubicAuto", DEFAULTS["TCubicAuto"])
+
+
+def join_tolerances():
+    """fa.joins' tolerances (mm, radians, fractions) from the page's (mm, degrees, per cent);
+    an entry that is not positive gives the default."""
+    def read(name):
+        value = _group().GetFloat(name, DEFAULTS[name])
+        return value if value > 0 else DEFAULTS[name]
+    return {"position": read("JoinPositionTolerance"),
+            "angle": math.radians(read("JoinAngleTolerance")),
+            "curvature": read("JoinCurvatureTolerance") / 100,
+            "slope": read("JoinSlopeTolerance") / 100}
 
 
 def _pack(rgb):

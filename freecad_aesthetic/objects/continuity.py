@@ -9,7 +9,8 @@ Its results, one entry per join in `fa.joins`' order: JoinEdges ("A -> B"; at a 
 all its edges), JoinClasses ('none', 'G0' .. 'G3'; 'junction' where three or more edges
 meet), JoinPoints, JoinGaps (mm), JoinAngles (degrees), JoinCurvatureJumps and
 JoinSlopeJumps (per cent, relative); 0 where a junction has no figure.  Its Shape is a
-compound of the join points, so the joins can be seen and picked without the workbench.  A
+compound of the join points, so the joins can be seen and picked without the workbench (with
+it, gui/continuity_viewprovider.py marks them by class).  A
 broken source empties the results and sets Status (`FeatureProxy.report_problem`).
 
 Headless: nothing here imports the GUI.
@@ -137,5 +138,8 @@ def make_continuity_check(source, tolerances=None, name="ContinuityCheck"):
         obj.AngleTolerance = math.degrees(tolerances["angle"])
         obj.CurvatureTolerance = 100 * tolerances["curvature"]
         obj.SlopeTolerance = 100 * tolerances["slope"]
+        if FreeCAD.GuiUp:      # the GUI layer draws it; imported only with a GUI
+            from ..gui.continuity_viewprovider import ViewProviderContinuityCheck
+            ViewProviderContinuityCheck(obj.ViewObject)
         recompute_alone(obj)
     return obj

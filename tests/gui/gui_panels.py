@@ -99,6 +99,15 @@ def run():
 
     check_units(document, wavy)
 
+    from freecad_aesthetic.gui.continuity_commands import create_continuity_check
+    FreeCADGui.Selection.clearSelection()
+    for obj in (wavy, into, out):
+        FreeCADGui.Selection.addSelection(document.Name, obj.Name)
+    panel = create_continuity_check()
+    check_panel("continuity", panel.form)
+    task_button(QtGui.QDialogButtonBox.Ok).click()
+    settle()
+
     for name, command in (("tcubic", "Aesthetic_TCubicSegment"), ("lac", "Aesthetic_LACSegment")):
         pick_facing_ends(document, into, out)
         FreeCADGui.runCommand(command)

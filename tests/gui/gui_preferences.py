@@ -138,6 +138,24 @@ def run():
     check("T-cubic segment: manual mode and colour from the preferences", not tcubic.Auto
           and tuple(tcubic.ViewObject.LineColor)[:3] == (0.0, 1.0, 0.0),
           (tcubic.Auto, tcubic.ViewObject.LineColor))
+
+    group.SetFloat("JoinPositionTolerance", 0.02)
+    group.SetFloat("JoinAngleTolerance", 2.5)
+    group.SetFloat("JoinCurvatureTolerance", 1.0)
+    group.SetFloat("JoinSlopeTolerance", -1.0)         # not positive: the default
+    FreeCADGui.Selection.clearSelection()
+    for obj in (into, out, wavy):
+        FreeCADGui.Selection.addSelection(document.Name, obj.Name)
+    FreeCADGui.runCommand("Aesthetic_CheckContinuity")
+    settle()
+    made = document.ActiveObject
+    task_button(QtGui.QDialogButtonBox.Ok).click()
+    settle()
+    got = (made.PositionTolerance.Value, made.AngleTolerance.Value, made.CurvatureTolerance,
+           made.SlopeTolerance)
+    check("continuity check: tolerances from the preferences (a bad one: the default)",
+          getattr(getattr(made, "Proxy", None), "Type", "") == "ContinuityCheck"
+          and all(abs(a - b) < 1e-12 for a, b in zip(got, (0.02, 2.5, 1.0, 5.0))), got)
     group.Clear()
     check("no modal dialog left", QtGui.QApplication.activeModalWidget() is None)
 

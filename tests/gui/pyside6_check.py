@@ -56,8 +56,15 @@ def install_shims():
         getObject = staticmethod(lambda name: None)
         getInEdit = staticmethod(lambda: None)
 
+    class Selection:                  # nothing selected; observers kept, never called
+        addObserver = removeObserver = staticmethod(lambda observer: None)
+        clearSelection = staticmethod(lambda *args: None)
+        addSelection = staticmethod(lambda *args: None)
+        getSelectionEx = staticmethod(lambda *args: [])
+
     window = QtWidgets.QMainWindow()
     stand_in = types.ModuleType("FreeCADGui")
+    stand_in.Selection = Selection
     stand_in.Control = Control
     stand_in.getMainWindow = lambda: window
     stand_in.updateGui = lambda: QtWidgets.QApplication.processEvents()
@@ -108,7 +115,8 @@ def run():
             check(f"import gui.{name}", False, traceback.format_exc(limit=3))
     check("every gui module imports", imported == modules, sorted(set(modules) - set(imported)))
 
-    from freecad_aesthetic.gui import comb_panel, lac_panel, panel, tcubic_panel
+    from freecad_aesthetic.gui import (comb_panel, continuity_panel, lac_panel, panel,
+                                       tcubic_panel)
     document = FreeCAD.newDocument("PySide6")
     curve = Part.BSplineCurve()
     curve.interpolate([FreeCAD.Vector(x, y, 0) for x, y in
@@ -123,9 +131,12 @@ def run():
                                                 end_tangent=V(1, -0.3, 0)),
                "lac": fa.make_lac_segment(V(0, 0, 0), V(10, 0, 0), start_tangent=V(1, 0.6, 0),
                                           end_tangent=V(1, -0.3, 0), alpha=-1)}
+    objects["continuity"] = fa.make_continuity_check([source, objects["lac"]])
     panels = {"comb": lambda: comb_panel.CombTaskPanel(objects["comb"]),
               "tcubic": lambda: tcubic_panel.TCubicTaskPanel(objects["tcubic"], "ends"),
-              "lac": lambda: lac_panel.LACTaskPanel(objects["lac"], "ends")}
+              "lac": lambda: lac_panel.LACTaskPanel(objects["lac"], "ends"),
+              "continuity": lambda: continuity_panel.ContinuityTaskPanel(
+                  objects["continuity"])}
     standard = QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel
     for name, make in panels.items():
         try:
@@ -140,6 +151,10 @@ def run():
                 box.toggle()
             for combo in task.form.findChildren(QtGui.QComboBox):
                 combo.setCurrentIndex(combo.count() - 1)
+            for box in task.form.findChildren(QtGui.QDoubleSpinBox):
+                box.setValue(box.value() * 2)
+            for table in task.form.findChildren(QtGui.QTableWidget):
+                table.selectAll()
             settle()
             task.reject()
             settle()
