@@ -11,6 +11,9 @@ The macro API::
     for j in fa.joins(sketch):      # continuity where the edges meet, chained by shared ends
         j.edges, j.continuity, j.gap, j.angle, j.curvature, j.curvature_jump, j.dkappa_ds
     check = fa.make_continuity_check(sketch)   # the same as a parametric document object
+    chain = fa.analyze_chain(sketch)   # one chain of edges analysed as one curve, in s
+    chain.joins, chain.extrema, chain.inflections, chain.jumps, chain.pieces, chain.summary()
+    chains = fa.analyze_chains(shape)  # every chain of the edges
 
     seg = fa.tcubic_hermite(p0, t0, p1, t1, a=None, c=None)   # G1 Hermite T-cubic segment
     seg.curve, seg.a, seg.c, seg.t_range, seg.alpha_range, seg.solutions
@@ -40,7 +43,8 @@ scipy and can say what is missing.
 from . import arguments
 
 __version__ = "0.1.0"
-__all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "make_continuity_check", "CurvatureReport", "make_comb", "tcubic_hermite",
+__all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "analyze_chain",
+           "analyze_chains", "make_continuity_check", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "InfeasibleHermite"]
 
@@ -93,6 +97,34 @@ def joins(source, tolerances=None):
     0.005), slope (relative jump of dkappa/ds, 0.05); see freecad_aesthetic.core.joins."""
     from .fc.joins import joins as find
     return find(source, tolerances)
+
+
+def analyze_chain(source, tolerances=None):
+    """The curvature analysis of a chain of edges as one curve (a ChainReport): s runs along
+    the chain from its first edge (edges ordered and oriented by shared ends, as fa.joins
+    does); .names, .reversed, .offsets (s at each edge's start), .length, .closed, .planar
+    (curvature signed along the chain), .joins (fa.joins' Join of each), .extrema,
+    .inflections and .jumps (ChainFeature: kind, s, edge, u on that edge, curvature, point;
+    at a join, .join), .pieces (ChainPiece: s0, s1, trend, alpha range, LCG slope, R^2, LAC
+    deviation, the edges it runs over: a piece runs across a G2 or G3 join where |kappa|
+    keeps its trend; a G1 or G0 join is a jump and ends it), .is_monotone, curvature(s),
+    alpha(s), points(s), locate(s), sample(), summary().  source: as fa.joins'; its edges
+    must form one chain (ValueError naming the count otherwise: fa.analyze_chains takes
+    several).  tolerances: fa.joins'.  See freecad_aesthetic.core.chain."""
+    found = analyze_chains(source, tolerances)
+    if len(found) != 1:
+        raise ValueError(
+            f"analyze_chain: the edges form {len(found)} chains (of "
+            f"{', '.join(str(len(c.names)) for c in found)} edges; gaps and junctions of three "
+            "or more edges end a chain): pass the edges of one, or use fa.analyze_chains")
+    return found[0]
+
+
+def analyze_chains(source, tolerances=None):
+    """fa.analyze_chain of every chain of the edges of `source` (a list of ChainReport, in
+    fa.joins' order of chains)."""
+    from .fc.joins import chains
+    return chains(source, tolerances)
 
 
 def make_continuity_check(source, tolerances=None, name="ContinuityCheck"):

@@ -9,7 +9,9 @@ Reads STEP, IGES, BREP and FCStd.  The chains: every wire of every face (its bou
 edges of a shape without faces together (a sketch, a wire), and the free edges of a shape
 with faces.  Writes a JSON report (per edge: type, degree, spans, length, extrema,
 inflections, jumps, monotone, and per piece its trend, alpha range, LCG fit and LAC
-deviation; per join: the edges, continuity and figures), optionally an HTML page with the
+deviation; per join: the edges, continuity and figures; per chain, analysed as one curve
+(`fa.analyze_chain`): its features along s and its pieces, which may run across G2 joins),
+optionally an HTML page with the
 plots of the first HTML_PLOTS edges embedded, prints a short table, and exits 1 when a
 --require fails (monotone: every edge; gN: every join at least GN, a gap failing them all),
 2 when a file cannot be read.  Progress goes to stderr.
@@ -125,11 +127,28 @@ def join_entry(chain, join):
             "dkappa_ds": [_number(k) for k in join.dkappa_ds]}
 
 
+def chain_entry(wire, chain):
+    """The JSON of one chain's analysis as one curve (`core.chain.ChainReport`)."""
+    def feature(f):
+        return {"kind": f.kind, "s": f.s, "edge": f.edge, "u": _number(f.u),
+                "curvature": _number(f.curvature), "at_join": f.at_join,
+                **({"after": _number(f.curvature_after)} if f.kind == "jump" else {})}
+    return {"wire": wire, "edges": chain.names, "closed": chain.closed,
+            "length": chain.length, "planar": chain.planar, "monotone": chain.is_monotone,
+            "features": [feature(f) for f in sorted(chain.extrema + chain.inflections
+                                                    + chain.jumps, key=lambda f: f.s)],
+            "pieces": [{"s0": p.s0, "s1": p.s1, "trend": p.trend, "edges": list(p.edges),
+                        "joins": p.joins, "alpha_min": _number(p.alpha_min),
+                        "alpha_max": _number(p.alpha_max), "lcg_slope": _number(p.lcg_slope),
+                        "lcg_r2": _number(p.lcg_r2), "lac_deviation": _number(p.lac_deviation)}
+                       for p in chain.pieces]}
+
+
 def check_file(path, progress=lambda text: None):
-    """{"file", "edges": [...], "joins": [...]} of one file."""
+    """{"file", "edges": [...], "joins": [...], "chains": [...]} of one file."""
     import freecad_aesthetic as fa
-    from .fc.joins import joins_of
-    edges, joins, reports = [], [], []
+    from .fc.joins import chains_of as chain_analyses, joins_of
+    edges, joins, chains, reports = [], [], [], []
     for shape_name, shape in shapes_of(path):
         named = [(f"{shape_name}.Edge{k + 1}", e) for k, e in enumerate(shape.Edges)
                  if not e.Degenerated]
@@ -141,13 +160,16 @@ def check_file(path, progress=lambda text: None):
         for label, chain in chains_of(shape):
             # The shape's own edges, whatever their orientation in a wire: analysed above.
             names, chain_reports = zip(*(analysed[e.hashCode()] for e in chain))
+            wire = f"{shape_name}.{label}"
             try:
                 found = joins_of(list(zip(names, chain)), reports=list(chain_reports))
+                analyses = chain_analyses(list(zip(names, chain)), reports=list(chain_reports))
             except ValueError as error:        # an edge of it cannot be analysed
-                joins.append({"chain": f"{shape_name}.{label}", "error": str(error)})
+                joins.append({"chain": wire, "error": str(error)})
                 continue
-            joins += [join_entry(f"{shape_name}.{label}", j) for j in found]
-    return {"file": path, "edges": edges, "joins": joins}, reports
+            joins += [join_entry(wire, j) for j in found]
+            chains += [chain_entry(wire, c) for c in analyses]
+    return {"file": path, "edges": edges, "joins": joins, "chains": chains}, reports
 
 
 def failures(result, requirements):

@@ -5,7 +5,8 @@ Edges are chained by shared ends: end points within the position tolerance are o
 union of all pairs that close, so a cluster of nearly coincident ends is one node).  A node
 of two edge ends is a join; a node of one is a free end; a node of three or more is a
 junction, where chains stop (which way a chain goes on there is not guessed).  A chain that
-comes back to its first node is closed and has as many joins as edges.  A free end whose
+comes back to its first node is closed and has as many joins as edges.  A chain runs the way
+most of its edges do (a sketch or wire drawn one way reads that way).  A free end whose
 nearest other free end lies within GAP_SEARCH of the edges' size (but outside the position
 tolerance) is reported as a gap, with continuity 'none'.
 
@@ -118,6 +119,9 @@ def chains(ends, tolerance):
             if visited[edge]:
                 closed = edge == order[0][0]
                 break
+        if 2 * sum(back for _, back in order) > len(order):   # run the way most edges do
+            order = order[:1] + order[:0:-1] if closed else order[::-1]
+            order = [(k, not back) for k, back in order]
         return Chain(tuple(order), closed)
 
     starts = [row for rows in members.values() if len(rows) != 2 for row in rows]
@@ -248,13 +252,19 @@ def chain_joins(edges, names, chain, tolerances, size):
             for (a, ra), (b, rb) in steps]
 
 
+def edges_size(edges):
+    """The scale of the floors for a set of EdgeEnds: the box of their ends, or the largest
+    edge (a closed edge's ends are one point)."""
+    ends = np.reshape([e.points for e in edges], (-1, 3))
+    return max(float(np.linalg.norm(np.ptp(ends, axis=0))), *(e.size for e in edges))
+
+
 def all_joins(edges, names, tolerances=None):
     """Every join, junction and gap of the edges (EdgeEnds, with names): [Join], chain by
     chain in order, then the junctions, then the gaps."""
     tolerances = tolerances_with(tolerances)
     ends = [e.points for e in edges]
-    size = max(float(np.linalg.norm(np.ptp(np.reshape(ends, (-1, 3)), axis=0))),
-               *(e.size for e in edges))
+    size = edges_size(edges)
     found, junctions, gaps = chains(ends, tolerances["position"])
     result = [j for chain in found for j in chain_joins(edges, names, chain, tolerances, size)]
     result += [junction([names[k] for k, _ in meeting],

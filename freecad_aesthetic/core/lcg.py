@@ -142,6 +142,15 @@ def lac_deviation(field, alpha, v0=None, v1=None):
 def lac_deviations(field, alpha, v0, v1):
     """lac_deviation for each range [v0[k], v1[k]] (arrays) with slope alpha[k] (or one
     alpha for all)."""
+    residual, scale = lac_deviation_norms(field, alpha, v0, v1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(scale > 0, residual / scale, np.nan)
+
+
+def lac_deviation_norms(field, alpha, v0, v1):
+    """(norm of eq. (26)'s residual, norm of kappa_s^2 / kappa) over each range, whose ratio
+    is `lac_deviations`: ranges on several curves combine as sqrt(sum residual^2 / sum
+    scale^2)."""
     ranges = np.size(v0)
     nodes, weights, k = _gauss_nodes(field, v0, v1, DEVIATION_RULE)
     local = field.local(nodes)
@@ -153,6 +162,4 @@ def lac_deviations(field, alpha, v0, v1):
     def norm(x):
         return np.sqrt(np.bincount(k, np.where(ok, x, 0.0) ** 2 * ds, minlength=ranges))
 
-    scale = norm(weight)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(scale > 0, norm(a - b) / scale, np.nan)
+    return norm(a - b), norm(weight)

@@ -218,6 +218,10 @@ class CurvatureReport:
         """Arc length from the start of the curve to u."""
         return self.field.arc_length(self._v(u))
 
+    def at_arc_length(self, s):
+        """Parameters u at arc lengths s from the start (`CurvatureField.at_arc_length`)."""
+        return self._u(self.field.at_arc_length(np.asarray(s, dtype=float)))
+
     def points(self, u):
         """(n, 3) points of the curve at parameters u (an array)."""
         return self._points(self.field.to_parameter(self._v(u)))

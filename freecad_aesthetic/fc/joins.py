@@ -6,6 +6,7 @@ import numpy as np
 import Part
 
 from .. import arguments
+from ..core.chain import chain_reports
 from ..core.joins import TOLERANCES, EdgeEnds, all_joins
 from .adapter import analyze_shapes, placed_edges, source_links
 
@@ -55,10 +56,33 @@ def joins(source, tolerances=None):
 def joins_of(named, tolerances=None, reports=None):
     """`joins` of [(name, edge)]; ValueError naming an edge that cannot be analysed.
     reports: their analyses (`analyze_shapes`' results) if already made."""
+    reports = _analysed(named, reports, "joins")
+    return all_joins([edge_ends(r) for r in reports], [name for name, _ in named], tolerances)
+
+
+def chains(source, tolerances=None):
+    """[core.chain.ChainReport] of the chains of the edges of `source` (`labelled_edges`)."""
+    where = "analyze_chains"
+    tolerances = arguments.tolerance(where, tolerances, TOLERANCES)
+    named = labelled_edges(source, where)
+    if not named:
+        raise ValueError(f"{where}: the source has no edges")
+    return chains_of(named, tolerances)
+
+
+def chains_of(named, tolerances=None, reports=None):
+    """`chains` of [(name, edge)] (reports: as for `joins_of`)."""
+    reports = _analysed(named, reports, "analyze_chains")
+    return chain_reports(reports, [edge_ends(r) for r in reports],
+                         [name for name, _ in named], tolerances)
+
+
+def _analysed(named, reports, where):
+    """The analyses of [(name, edge)], made unless given; ValueError naming an edge that
+    cannot be analysed."""
     if reports is None:
         reports = analyze_shapes([edge for _, edge in named], [name for name, _ in named])
     for (name, _), report in zip(named, reports):
         if isinstance(report, Exception):
-            raise ValueError(f"joins: cannot analyse {name}: {report}")
-    ends = [edge_ends(r) for r in reports]
-    return all_joins(ends, [name for name, _ in named], tolerances)
+            raise ValueError(f"{where}: cannot analyse {name}: {report}")
+    return reports

@@ -61,6 +61,12 @@ def test_the_json_report_holds_the_edges_and_the_joins_they_were_built_with(step
     jumps = sorted(j["curvature_jump"] for j in result["joins"] if j["continuity"] == "G1")
     assert jumps == pytest.approx([0.5, 1.0], rel=1e-9)    # 0.1 -> 0.2; 0 -> 0.1
     assert "4 edges" in stdout and "G1 2" in stdout
+    (chain,) = result["chains"]            # the wire as one curve: 3 jumps, 4 constant pieces
+    assert len(chain["edges"]) == 4 and not chain["closed"] and not chain["monotone"]
+    assert chain["length"] == pytest.approx(20 + 7.5 * math.pi, rel=1e-12)
+    assert [f["kind"] for f in chain["features"]] == ["jump"] * 3
+    assert all(f["at_join"] for f in chain["features"])
+    assert [p["trend"] for p in chain["pieces"]] == ["constant"] * 4
     text = open(page).read()
     assert text.startswith("<!DOCTYPE html>") and "data:image/png;base64," in text
 
