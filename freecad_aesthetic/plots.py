@@ -9,8 +9,7 @@ not one artist per piece, so that a selection of many edges still draws in a mom
 """
 import numpy as np
 
-from .core import CurvatureReport
-from .core.colours import aesthetic_colours
+from .core.colours import CONTINUITY_COLOURS, aesthetic_colours
 
 TREND_SIGN = {"increasing": 1, "decreasing": -1, "constant": 0}
 
@@ -47,8 +46,9 @@ def feature_points(report, unit_size=1.0):
     points = {kind: [] for kind in FEATURE_LABELS}
     for e in report.extrema:
         points[e.kind].append((e.s / unit_size, e.curvature * unit_size))
-    for u in report.inflections:
-        points["inflection"].append((float(report.arc_length(u)) / unit_size, 0.0))
+    for f in report.inflections:      # a curve's are parameters, a chain's ChainFeatures
+        s = f.s if hasattr(f, "s") else float(report.arc_length(f))
+        points["inflection"].append((s / unit_size, 0.0))
     for d in report.discontinuities:
         points["discontinuity"] += [(d.s / unit_size, d.curvature_before * unit_size),
                                     (d.s / unit_size, d.curvature_after * unit_size)]
@@ -59,16 +59,17 @@ def draw_analysis(figure, reports, unit="mm", unit_size=1.0):
     """Draw curvature against arc length, the LCG per piece with its fitted line, and
     pointwise alpha against arc length into `figure` (cleared first).
 
-    reports: a CurvatureReport or a list of them.  A figure wider than 1.6 times its height
-    gets the three plots side by side, otherwise one above the other.  unit: the length unit
-    the axes are in, of unit_size model units (("in", 25.4) for inches of a model in mm).
+    reports: a CurvatureReport or a ChainReport (a chain of edges as one curve: its joins are
+    vertical lines labelled by class), or a list of them.  A figure wider than 1.6 times its
+    height gets the three plots side by side, otherwise one above the other.  unit: the length
+    unit the axes are in, of unit_size model units (("in", 25.4) for inches of a model in mm).
     """
-    if isinstance(reports, CurvatureReport):
+    if not isinstance(reports, (list, tuple)):
         reports = [reports]
     figure.clear()
     shape = (1, 3) if side_by_side(figure) else (3, 1)
     kappa_axes, lcg_axes, alpha_axes = figure.subplots(*shape).ravel()
-    spans = sum(report.field.spans for report in reports)
+    spans = sum(report.spans for report in reports)
     per_span = int(np.clip(SAMPLE_BUDGET / max(spans, 1), MIN_SAMPLES_PER_SPAN,
                            SAMPLES_PER_SPAN))
     samples = [report.sample(per_span) for report in reports]
@@ -185,8 +186,22 @@ def _add_dashed(axes, segments, label=None):
 
 
 # -- the three plots ---------------------------------------------------------------------------
+def _draw_joins(axes, reports, unit_size, labelled):
+    """A chain's joins as vertical lines in their class colours (`CONTINUITY_COLOURS`), the
+    class written at the top when `labelled`."""
+    for report in reports:
+        for s, join in getattr(report, "join_positions", list)():
+            colour = CONTINUITY_COLOURS[join.continuity]
+            axes.axvline(s / unit_size, color=colour, linewidth=1.4, zorder=1.5)
+            if labelled:
+                axes.text(s / unit_size, 0.99, f" {join.continuity}", color=colour,
+                          fontsize=7, fontweight="bold", ha="left", va="top", zorder=6,
+                          transform=axes.get_xaxis_transform())
+
+
 def _draw_curvature(axes, reports, samples, colours, unit, unit_size):
     axes.axhline(0.0, color="0.6", linewidth=0.8, zorder=1)
+    _draw_joins(axes, reports, unit_size, labelled=True)
     _add_painted(axes, [_segments(s["s"], s["curvature"], s["piece"], c)
                         for s, c in zip(samples, colours)])
     jumps = [[(d.s / unit_size, d.curvature_before * unit_size),
@@ -228,6 +243,8 @@ def _lcg_window(report, sample, index, unit_size=1.0):
     ends where the LCG runs off to infinity (sample in a unit of unit_size model units)."""
     piece = report.pieces[index]
     s = sample["s"] * unit_size
+    if piece.lcg_s0 < 0:      # a closed chain's piece across its start: s0 < 0
+        s = np.where(s > piece.lcg_s1, s - report.length, s)
     on = (sample["piece"] == index) & (s >= piece.lcg_s0) & (s <= piece.lcg_s1)
     x, y = sample["lcg_x"][on], sample["lcg_y"][on]
     finite = np.isfinite(x) & np.isfinite(y)
@@ -306,6 +323,7 @@ def _draw_alpha(axes, reports, samples, colours, unit, unit_size):
     references = {a: name for a, name in REFERENCE_ALPHAS.items() if lo < a < hi}
     for alpha in references:
         axes.axhline(alpha, color="0.55", linewidth=0.8, linestyle=":", zorder=1)
+    _draw_joins(axes, reports, unit_size, labelled=False)
     named = axes.secondary_yaxis("right")
     named.set_yticks(list(references))
     named.set_yticklabels(list(references.values()), fontsize=7, color="0.35")

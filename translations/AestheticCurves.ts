@@ -145,47 +145,52 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="141"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="146"/>
         <source>Analyze curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="145"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="150"/>
         <source>Analyze curvature: nothing selected. Select edges in the 3D view or objects in the tree.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="196"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="207"/>
         <source>Analyze curvature: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="198"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="209"/>
         <source>Analyze curvature: nothing to analyse. {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="199"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="210"/>
         <source>The selection has no edges.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="202"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="213"/>
         <source>Analyze curvature: drawing the plots</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="204"/>
-        <source>Analyze curvature: drawing the plots of {} edge(s)...</source>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="215"/>
+        <source>Analyze curvature: drawing the plots of {} curve(s)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="209"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="221"/>
         <source>Analyze curvature: {} edge(s), {} extremum(a), {} inflection(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="274"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="223"/>
+        <source>; {} chain(s) of edges plotted as one curve each</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="311"/>
         <source>Clear analysis: removed the analysis from {} view(s)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -236,38 +241,38 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="29"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="35"/>
         <source>&lt;b&gt;Marks&lt;/b&gt; (3D view and plots): black ● max |κ|, black ■ min |κ|, magenta ● inflection, magenta ■ curvature jump.&lt;br&gt;&lt;b&gt;Colour&lt;/b&gt;: hue from α (blue α → −∞, green, red α → +∞); light where |κ| increases, saturated where it decreases; grey where α is undefined (lines, arcs).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="38"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="44"/>
         <source>Curvature analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="56"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="67"/>
         <source>Pick the edges to plot and to read in full below (Ctrl or Shift for several)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="67"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="78"/>
         <source>Clear analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="68"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="79"/>
         <source>Remove the painted curves and markers from the 3D view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="71"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="82"/>
         <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="398"/>
         <source>Close</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/panel.py" line="119"/>
+        <location filename="../freecad_aesthetic/gui/panel.py" line="130"/>
         <source>Pick edges in the list to plot them.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -401,82 +406,82 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="25"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="26"/>
         <source>Position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="27"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="28"/>
         <source>Angle</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="28"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="29"/>
         <source>Curvature jump</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="30"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="31"/>
         <source>dκ/ds jump</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="32"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
         <source>Join</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="32"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
         <source>Class</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
         <source>Gap (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
         <source>Angle (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
         <source>Δκ (%)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
         <source>Δκ′ (%)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
         <source>gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="37"/>
         <source>G0 corner</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="37"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="38"/>
         <source>G1 tangent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="38"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="39"/>
         <source>G2 curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="39"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="40"/>
         <source>G3 curvature rate</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="40"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="41"/>
         <source>junction of 3+ edges</source>
         <translation type="unfinished"></translation>
     </message>
@@ -529,12 +534,12 @@
 <context>
     <name>Aesthetic_AnalyzeCurvature</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="246"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="281"/>
         <source>Analyze curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="247"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="282"/>
         <source>Curvature extrema, inflections, monotone pieces and their logarithmic curvature graph (slope alpha) of the selected edges, or of all edges of the selected objects</source>
         <translation type="unfinished"></translation>
     </message>
@@ -555,13 +560,13 @@
 <context>
     <name>Aesthetic_ClearAnalysis</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="264"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="299"/>
         <source>Clear analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="265"/>
-        <source>Remove the painted curves and feature markers from the 3D views</source>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="300"/>
+        <source>Remove the painted curves, feature markers and read-out marks from the 3D views</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

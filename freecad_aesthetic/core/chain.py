@@ -47,6 +47,10 @@ class ChainFeature:
     def at_join(self):
         return self.join is not None
 
+    @property
+    def curvature_before(self):      # a jump's, as a report's Discontinuity names it
+        return self.curvature
+
 
 @dataclass(frozen=True)
 class ChainPiece:
@@ -64,6 +68,8 @@ class ChainPiece:
     lac_deviation: float
     edges: tuple           # names of the edges it runs over, in chain order
     joins: int             # G2/G3 joins it runs across
+    lcg_s0: float          # the arc-length window of the LCG fit and the alpha range (as a
+    lcg_s1: float          # report's Piece: EXTREMUM_MARGIN left out at extrema, inflections)
 
 
 @dataclass(frozen=True)
@@ -208,24 +214,30 @@ class ChainReport:
             o = self.reports[first.edge].pieces[first.piece]
             values = (o.alpha_min, o.alpha_max, o.lcg_slope, o.lcg_intercept, o.lcg_r2,
                       o.lac_deviation)
-        elif first.trend == "constant":
-            values = (math.nan,) * 6
+            window = sorted(self._s(first.edge, [o.lcg_s0, o.lcg_s1]).tolist())
         else:
-            values = self._fit(parts, s0, last.s1)
+            window = self._window(s0, last.s1)
+            values = ((math.nan,) * 6 if first.trend == "constant"
+                      else self._fit(parts, *window))
         return ChainPiece(s0, last.s1, first.trend, first.curvature0, last.curvature1,
-                          *values, edges, len(parts) - 1)
+                          *values, edges, len(parts) - 1, *window)
 
-    def _fit(self, parts, s0, s1):
-        """(alpha min, max, LCG slope, intercept, R^2, LAC deviation) of a piece over several
-        edges, as `report` makes them for one curve's piece: samples uniform in arc length,
-        EXTREMUM_MARGIN of the piece left out at an end that is an extremum or inflection,
-        the deviation's norms added over the edges."""
+    def _window(self, s0, s1):
+        """The LCG window of a piece [s0, s1]: EXTREMUM_MARGIN of it left out at an end that
+        is an extremum or an inflection of the chain."""
         turns = np.array([f.s for f in self.extrema + self.inflections])
+        half = self.length / 2
+
+        def is_turn(s):        # (s0 < 0 on a closed chain: compared modulo its length)
+            return bool(np.any(np.abs((turns - s + half) % self.length - half)
+                               <= 1e-9 * self.length))
         margin = EXTREMUM_MARGIN * (s1 - s0)
-        lo, hi = (s + sign * margin * bool(np.any(np.abs((turns - s + self.length / 2)
-                                                         % self.length - self.length / 2)
-                                                  <= 1e-9 * self.length))
-                  for s, sign in ((s0, 1), (s1, -1)))
+        return [s0 + margin * is_turn(s0), s1 - margin * is_turn(s1)]
+
+    def _fit(self, parts, lo, hi):
+        """(alpha min, max, LCG slope, intercept, R^2, LAC deviation) of a piece over several
+        edges in its window [lo, hi], as `report` makes them for one curve's piece: samples
+        uniform in arc length, the deviation's norms added over the edges."""
         s = np.linspace(lo, hi, PIECE_SAMPLES * len(parts))
         edge, u = self.locate(np.where(s < 0, s + self.length, s))
         alpha, x, y = (np.full(len(s), np.nan) for _ in range(3))
@@ -254,7 +266,47 @@ class ChainReport:
                     float(np.nanmax(alpha)) if np.isfinite(alpha).any() else math.nan,
                     slope, intercept, r2, math.sqrt(residual / scale) if scale > 0 else math.nan)
 
+    # -- what the plots read (a CurvatureReport's names) ----------------------------------
+    @property
+    def name(self):
+        return self.names[0] + (f" .. {self.names[-1]}" if len(self.names) > 1 else "")
+
+    @property
+    def spans(self):
+        return sum(r.spans for r in self.reports)
+
+    @property
+    def trends(self):
+        """The trend of |kappa| along s on each piece (+1, -1, 0)."""
+        return [{"increasing": 1, "decreasing": -1}.get(p.trend, 0) for p in self.pieces]
+
+    @property
+    def discontinuities(self):
+        return self.jumps
+
+    def join_positions(self):
+        """[(s, Join)] of the joins along the chain (a closed chain's last one at s = 0)."""
+        return [(float(self.offsets[k + 1]) % self.length if self.length else 0.0, j)
+                for k, j in enumerate(self.joins)]
+
+    def digest(self, length_unit=None):
+        """One line: name, edges, joins by class, features, length."""
+        length, _ = _unit_formats(length_unit)
+        classes = [j.continuity for j in self.joins]
+        counted = ", ".join(f"{classes.count(c)} {c}" for c in dict.fromkeys(sorted(classes)))
+        verdict = "monotone" if self.is_monotone else "NOT monotone"
+        shape = "closed" if self.closed else "open"
+        return (f"chain {self.name} ({len(self.names)} edges, {shape}; joins "
+                f"{counted or 'none'}): {verdict}, {len(self.extrema)} "
+                f"extremum(a), {len(self.inflections)} inflection(s), {len(self.jumps)} "
+                f"jump(s), length {length(self.length)}")
+
     # -- values along the chain -------------------------------------------------------------
+    def along_chain(self, k, s, kappa):
+        """(chain arc length, chain-signed curvature) of edge k's own arc length s and
+        curvature kappa (names[k]'s, as its report gives them)."""
+        return float(self._s(k, s)), float(self._kappa(k, kappa))
+
     def locate(self, s):
         """(edge index into `names`, that edge's parameter u) of chain arc lengths s."""
         s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
@@ -327,7 +379,7 @@ class ChainReport:
                  "  not planar: curvature unsigned"]
         for j in self.joins:
             lines.append(f"  join {j.edges[0]} -> {j.edges[1]}: {j.continuity}, angle "
-                         f"{math.degrees(j.angle):.3g} deg, curvature jump "
+                         f"{math.degrees(j.shown_gap_and_angle()[1]):.3g} deg, curvature jump "
                          f"{100 * j.curvature_jump:.3g} %")
         verdict = "monotone" if self.is_monotone else "NOT monotone"
         lines.append(f"  curvature over the chain is {verdict}: {len(self.extrema)} "

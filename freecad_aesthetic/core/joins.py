@@ -42,6 +42,8 @@ TOLERANCES = {"position": 1e-3,                  # model units (mm)
 GAP_SEARCH = 0.01          # free ends this close (of the edges' size) are a gap, not apart
 STRAIGHT_KAPPA = 1e-9      # |kappa| x size below this is zero (curvature.STRAIGHT_KAPPA)
 PLANE_RTOL = 1e-9          # of the size: a chain this close to one plane is planar
+ROUNDING = 1e-11           # angles below this (radians), gaps below this x the coordinates'
+                           # size: the rounding of evaluating the ends, shown as 0
 
 
 @dataclass(frozen=True)
@@ -76,9 +78,17 @@ class Join:
         if len(self.edges) > 2:
             return f"junction of {', '.join(self.edges)}: {self.continuity}"
         k0, k1, s0, s1 = (x + 0.0 for x in (*self.curvature, *self.dkappa_ds))   # no -0
-        return (f"{self.edges[0]} -> {self.edges[1]}: {self.continuity}, gap {self.gap:.3g}, "
-                f"angle {math.degrees(self.angle):.3g} deg, curvature {k0:.6g} -> {k1:.6g} "
+        gap, angle = self.shown_gap_and_angle()
+        return (f"{self.edges[0]} -> {self.edges[1]}: {self.continuity}, gap {gap:.3g}, "
+                f"angle {math.degrees(angle):.3g} deg, curvature {k0:.6g} -> {k1:.6g} "
                 f"(jump {100 * self.curvature_jump:.3g} %), dkappa/ds {s0:.6g} -> {s1:.6g}")
+
+
+    def shown_gap_and_angle(self):
+        """(gap, angle) with the rounding of the ends' evaluation shown as 0 (ROUNDING)."""
+        scale = max([1.0] + [abs(x) for x in self.point])
+        return (0.0 if self.gap < ROUNDING * scale else self.gap,
+                0.0 if self.angle < ROUNDING else self.angle)
 
 
 @dataclass(frozen=True)

@@ -192,6 +192,10 @@ class CurvatureReport:
 
     # -- the macro API ---------------------------------------------------------------------
     @property
+    def spans(self):
+        return self.field.spans
+
+    @property
     def domain(self):
         lo, hi = self._from_curve(np.array(self.field.domain))
         return float(lo), float(hi)

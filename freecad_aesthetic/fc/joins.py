@@ -29,16 +29,24 @@ def labelled_edges(source, where="joins"):
     return placed_edges(links)
 
 
-def edge_ends(report):
-    """core.joins.EdgeEnds of a CurvatureReport: its curve's ends, exactly."""
+def edge_ends(report, placement=None):
+    """core.joins.EdgeEnds of a CurvatureReport: its curve's ends, exactly; placed by a
+    FreeCAD Placement if given (the report's edge in an object's own frame)."""
     u = np.array(report.domain)
     points = report.points(u)
-    start, end = report.end_tangents()
-    if not (np.all(np.isfinite(points)) and np.all(np.isfinite([start, end]))):
+    tangents = np.array(report.end_tangents())
+    if not (np.all(np.isfinite(points)) and np.all(np.isfinite(tangents))):
         raise ValueError(f"the ends of {report.name} cannot be evaluated")
-    return EdgeEnds(tuple(map(tuple, points.tolist())), (tuple(start), tuple(end)),
+    normal = report.normal
+    if placement is not None:
+        matrix = np.array(placement.toMatrix().A).reshape(4, 4)
+        rotation = matrix[:3, :3]
+        points = points @ rotation.T + matrix[:3, 3]
+        tangents = tangents @ rotation.T
+        normal = None if normal is None else tuple((rotation @ normal).tolist())
+    return EdgeEnds(tuple(map(tuple, points.tolist())), tuple(map(tuple, tangents.tolist())),
                     tuple(report.curvature(u).tolist()),
-                    tuple(report.curvature_slope(u).tolist()), report.normal,
+                    tuple(report.curvature_slope(u).tolist()), normal,
                     report.is_straight, report.field.size)
 
 

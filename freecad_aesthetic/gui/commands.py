@@ -9,7 +9,7 @@ from PySide import QtGui
 import FreeCAD
 import FreeCADGui
 
-from . import overlay
+from . import overlay, readout
 
 ICONS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
     __file__)))), "resources", "icons")
@@ -116,16 +116,21 @@ def source_pairs(source):
 
 
 def selected_edges(pairs):
-    """([(label, edge, placement)], [problem]) for [(object, [names])]: the named edges, all
-    edges of an object without names.  `placement` takes the object's shape to global
-    coordinates (it differs from identity inside a Part or Body)."""
+    """([(label, edge, placement, key)], [problem]) for [(object, [names])]: the named edges,
+    all edges of an object without names.  `placement` takes the object's shape to global
+    coordinates (it differs from identity inside a Part or Body); key: (document, object,
+    "EdgeN", the edge's hashCode()): how FreeCAD's selection names the edge, and which shape
+    it was."""
     from ..fc.adapter import container_placement, edges_of
     edges, problems = [], []
     for obj, names in pairs:
         placement = container_placement(obj)
         for subnames in ([[s] for s in names] or [None]):
             try:
-                edges += [(label, edge, placement) for label, edge in edges_of(obj, subnames)]
+                edges += [(label, edge, placement,
+                           (obj.Document.Name, obj.Name, label.rsplit(".", 1)[1],
+                            edge.hashCode()))
+                          for label, edge in edges_of(obj, subnames)]
             except ValueError as error:
                 problems.append(str(error))
     return edges, problems
@@ -153,8 +158,9 @@ def analyze_selection():
 
 def analyze_sources(source):
     """Analyse the edges of `source` (an object: all its edges; (object, ["Edge1", ...]); or a
-    list of such) as the Analyze command does: summaries to the Report view, the plot panel,
-    the overlay in the active 3D view.  Returns the reports (also in `last_reports`)."""
+    list of such) as the Analyze command does: summaries to the Report view, the plot panel
+    (edges that meet end to end as one chain each: `chained`), the overlay in the active 3D
+    view.  Returns the edges' reports (also in `last_reports`)."""
     global last_reports
     import freecad_aesthetic as fa
     from .requirements import available
@@ -171,16 +177,19 @@ def analyze_sources(source):
             QtGui.QApplication.processEvents()
             shown[0] = time.monotonic()
 
+    placements, keys = [], []
     try:
         for start in range(0, len(edges), ANALYSED_AT_ONCE):
             chunk = edges[start:start + ANALYSED_AT_ONCE]
-            results = fa.analyze_many([edge for _, edge, _ in chunk],
-                                      [label for label, _, _ in chunk])
-            for (label, _, placement), report in zip(chunk, results):
+            results = fa.analyze_many([edge for _, edge, _, _ in chunk],
+                                      [label for label, _, _, _ in chunk])
+            for (label, _, placement, key), report in zip(chunk, results):
                 if isinstance(report, Exception):   # a shape the core cannot take: say so
                     problems.append(f"{label}: cannot analyse: {report}")
                 else:
                     reports.append(report)
+                    placements.append(placement)
+                    keys.append(key)
                     drawn.append((report, _placed_points(report, placement)))
                 step()
         view = FreeCADGui.ActiveDocument.ActiveView
@@ -189,8 +198,10 @@ def analyze_sources(source):
     finally:
         progress.stop()
     last_reports = reports
+    shown = chained(reports, placements, problems)
+    readout.remember(reports, placements, keys, shown)
     if reports:
-        FreeCAD.Console.PrintMessage(report_text(reports) + "\n")
+        FreeCAD.Console.PrintMessage(report_text(shown) + "\n")
     for problem in problems:
         FreeCAD.Console.PrintWarning(
             translate("Aesthetic", "Analyze curvature: {}").format(problem) + "\n")
@@ -201,26 +212,50 @@ def analyze_sources(source):
         return reports
     if available(translate("Aesthetic", "Analyze curvature: drawing the plots"), "matplotlib"):
         from . import panel                 # matplotlib's Qt canvas only when needed
-        tell(translate("Aesthetic", "Analyze curvature: drawing the plots of {} edge(s)...")
-             .format(min(len(reports), panel.PLOTTED_AT_ONCE)))
-        panel.show_analysis(reports)
+        tell(translate("Aesthetic", "Analyze curvature: drawing the plots of {} curve(s)...")
+             .format(min(len(shown), panel.PLOTTED_AT_ONCE)))
+        panel.show_analysis(shown)
     extrema = sum(len(r.extrema) for r in reports)
     inflections = sum(len(r.inflections) for r in reports)
+    chains = sum(len(getattr(r, "names", ())) > 1 for r in shown)
     tell(translate("Aesthetic", "Analyze curvature: {} edge(s), {} extremum(a), {} "
                    "inflection(s)").format(len(reports), extrema, inflections)
+         + (translate("Aesthetic", "; {} chain(s) of edges plotted as one curve each").format(
+             chains) if chains else "")
          + skipped_text(problems), warning=bool(problems))
     return reports
 
 
+def chained(reports, placements, problems):
+    """The reports as the panel shows them: edges that meet end to end, in chains of two or
+    more (`fa.analyze_chains`, the preferences' join tolerances), one ChainReport per chain;
+    the other edges alone.  An edge whose ends cannot be evaluated stays alone (a problem)."""
+    from ..core.chain import chain_reports
+    from ..fc.joins import edge_ends
+    from . import preferences
+    try:
+        ends = [edge_ends(r, p) for r, p in zip(reports, placements)]
+    except ValueError as error:
+        problems.append(f"not chained: {error}")
+        return list(reports)
+    if len(reports) < 2:
+        return list(reports)
+    found = chain_reports(reports, ends, [r.name for r in reports],
+                          preferences.join_tolerances())
+    return [chain if len(chain.names) > 1 else chain.reports[0] for chain in found]
+
+
 def report_text(reports):
-    """Every report's summary, or for more than FULL_SUMMARIES edges one line each (pages of
-    summaries would bury the Report view; fa.analyze(edge).summary() gives one edge's), in
-    the user's length unit (`length_unit`)."""
+    """Every report's summary (an edge's or a chain's), or for more than FULL_SUMMARIES of
+    them one line each (pages of summaries would bury the Report view; fa.analyze(edge) or
+    fa.analyze_chain(edges) .summary() gives one's), in the user's length unit
+    (`length_unit`)."""
     unit = length_unit(reports)
     if len(reports) <= FULL_SUMMARIES:
         return "\n\n".join(r.summary(unit) for r in reports)
-    return "\n".join([f"Curvature analysis of {len(reports)} edges (one line each; "
-                       "fa.analyze(edge).summary() for the details of one):"]
+    return "\n".join([f"Curvature analysis of {len(reports)} curves (one line each; "
+                       ".summary() of fa.analyze(edge) or fa.analyze_chain(edges) for the "
+                       "details of one):"]
                       + ["  " + r.digest(unit) for r in reports])
 
 
@@ -264,13 +299,15 @@ class ClearAnalysis:
                 "MenuText": QT_TRANSLATE_NOOP("Aesthetic_ClearAnalysis", "Clear analysis"),
                 "ToolTip": QT_TRANSLATE_NOOP(
                     "Aesthetic_ClearAnalysis",
-                    "Remove the painted curves and feature markers from the 3D views")}
+                    "Remove the painted curves, feature markers and read-out marks from "
+                    "the 3D views")}
 
     def IsActive(self):
-        return overlay.shown()
+        return overlay.shown() or readout.shown()
 
     def Activated(self):
         removed = overlay.clear()
+        readout.forget()
         tell(translate("Aesthetic", "Clear analysis: removed the analysis from {} view(s)")
              .format(removed))
 

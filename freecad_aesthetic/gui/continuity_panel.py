@@ -16,6 +16,7 @@ from PySide import QtCore, QtGui
 import FreeCADGui
 
 from ..core.colours import CONTINUITY_COLOURS
+from ..core.joins import ROUNDING
 from ..objects.base import recompute_alone
 from .commands import QT_TRANSLATE_NOOP, translate
 from .continuity_viewprovider import CLASS_LABELS
@@ -38,8 +39,7 @@ LEGEND = (("none", QT_TRANSLATE_NOOP("Aesthetic", "gap")),
           ("G2", QT_TRANSLATE_NOOP("Aesthetic", "G2 curvature")),
           ("G3", QT_TRANSLATE_NOOP("Aesthetic", "G3 curvature rate")),
           ("junction", QT_TRANSLATE_NOOP("Aesthetic", "junction of 3+ edges")))
-ROUNDING = 1e-11          # gaps below this x the coordinates' size, angles below this (rad):
-                          # rounding of the ends' evaluation, shown as 0
+
 
 
 class ContinuityTaskPanel:
@@ -107,7 +107,7 @@ class ContinuityTaskPanel:
         columns = (list(obj.JoinEdges), classes, *(list(getattr(obj, name)) for name in
                    ("JoinGaps", "JoinAngles", "JoinCurvatureJumps", "JoinSlopeJumps")))
         scale = max([1.0] + [abs(x) for p in obj.JoinPoints for x in p])
-        floors = {2: ROUNDING * scale, 3: math.degrees(ROUNDING)}
+        floors = {2: ROUNDING * scale, 3: math.degrees(ROUNDING)}     # as Join's own text
         self._syncing = True
         self.table.setRowCount(len(classes))
         for row, values in enumerate(zip(*columns)):

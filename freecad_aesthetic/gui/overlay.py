@@ -133,7 +133,7 @@ def feature_markers(kind, positions):
 
 
 # -- which views show an overlay ------------------------------------------------------------
-def _views():
+def views():
     for name in FreeCAD.listDocuments():
         document = FreeCADGui.getDocument(name)
         if document is not None:
@@ -165,8 +165,8 @@ def remove(view):
 
 def clear():
     """Remove the overlays from every open 3D view; the number removed."""
-    return sum(remove(view) for view in _views())
+    return sum(remove(view) for view in views())
 
 
 def shown():
-    return any(find(view) is not None for view in _views())
+    return any(find(view) is not None for view in views())

@@ -5,14 +5,20 @@ One panel per main window, found again by its object name and reused for each an
 docks at the bottom, plots side by side; moved to a side, it stacks them.  More than
 PLOTTED_AT_ONCE edges are listed one line each: the plots and the full summaries are those of
 the rows picked in the list (the first PLOTTED_AT_ONCE at first), since hundreds of curves in
-one plot can't be read and would take seconds to draw.
+one plot can't be read and would take seconds to draw.  A shown curve is an edge's report or a
+chain's (`core.chain.ChainReport`: edges that meet end to end, plotted as one curve).  A click
+in the curvature plot reads the curve there (`readout`); a read-out is marked in the plots.
 """
+import math
+
+import numpy as np
 from matplotlib.figure import Figure
 from PySide import QtCore, QtGui
 
 import FreeCADGui
 
 from .. import plots
+from . import readout
 from .commands import QT_TRANSLATE_NOOP, length_unit, report_text, translate
 
 try:
@@ -45,8 +51,13 @@ class AnalysisPanel(QtGui.QDockWidget):
         plots_side = QtGui.QWidget()
         column = QtGui.QVBoxLayout(plots_side)
         column.setContentsMargins(0, 0, 0, 0)
-        column.addWidget(NavigationToolbar2QT(self.canvas, plots_side))
+        self.toolbar = NavigationToolbar2QT(self.canvas, plots_side)
+        column.addWidget(self.toolbar)
         column.addWidget(self.canvas, 1)
+        self.canvas.mpl_connect("button_press_event", self._clicked)
+        self.axes = ()         # (curvature, LCG, alpha) of the last drawing
+        self.unit = ("mm", 1.0)
+        self._marks = []
 
         legend = QtGui.QLabel(translate("Aesthetic", LEGEND))
         legend.setWordWrap(True)
@@ -120,13 +131,52 @@ class AnalysisPanel(QtGui.QDockWidget):
         self.redraw()
 
     def redraw(self):
+        self._marks = []
         if self.shown:
-            plots.draw_analysis(self.figure, self.shown,   # layout from the canvas' shape
-                                *length_unit(self.shown))
+            self.unit = length_unit(self.shown)
+            self.axes = plots.draw_analysis(self.figure, self.shown,   # layout: the canvas'
+                                            *self.unit)
             self._drawn_side_by_side = plots.side_by_side(self.figure)
         else:
             self.figure.clear()
+            self.axes = ()
         self.canvas.draw_idle()
+
+    # -- the read-out at a point (gui/readout.py) ------------------------------------------
+    def mark(self, found):
+        """Mark a readout.Reading in the curvature and alpha plots, if its curve is shown."""
+        for artist in self._marks:
+            artist.remove()
+        self._marks = []
+        item = found.chain if found.chain is not None else found.report
+        if not self.axes or not any(shown is item for shown in self.shown):
+            self.canvas.draw_idle()
+            return
+        size = self.unit[1]
+        s = (found.chain_s if found.chain is not None else found.s) / size
+        kappa_axes, _, alpha_axes = self.axes
+        style = dict(color=readout.MARK_COLOUR, zorder=8)
+        self._marks += kappa_axes.plot([s], [found.curvature * size], marker="X",
+                                       markersize=11, markeredgecolor="white", **style)
+        for axes in (kappa_axes, alpha_axes):
+            self._marks.append(axes.axvline(s, linewidth=0.9, linestyle="--", **style))
+        if math.isfinite(found.alpha):
+            self._marks += alpha_axes.plot([s], [found.alpha], marker="X", markersize=9,
+                                           markeredgecolor="white", **style)
+        self.canvas.draw_idle()
+
+    def _clicked(self, event):
+        """A click in the curvature plot (not zooming or panning) reads the plotted curve
+        nearest to it at the clicked arc length."""
+        if not self.axes or event.inaxes is not self.axes[0] or self.toolbar.mode:
+            return
+        size = self.unit[1]
+        s = event.xdata * size
+        near = [(abs(_curvature_at(item, s) * size - event.ydata), index)
+                for index, item in enumerate(self.shown) if 0 <= s <= item.length]
+        if near:
+            item = self.shown[min(near)[1]]
+            readout.show(readout.read_at_arc_length(item, s))
 
     def _follow_dock_area(self, area):
         side = area in SIDE_AREAS
@@ -135,6 +185,19 @@ class AnalysisPanel(QtGui.QDockWidget):
     def _follow_canvas_shape(self, event):
         if self._drawn_side_by_side not in (None, plots.side_by_side(self.figure)):
             self.redraw()
+
+
+def _curvature_at(item, s):
+    """Curvature of a plotted report or chain at arc length s."""
+    if hasattr(item, "locate"):
+        return float(item.curvature(np.array([s]))[0])
+    return float(item.curvature(item.at_arc_length(np.array([s])))[0])
+
+
+def find_panel():
+    """The main window's analysis panel if it is open, else None."""
+    panel = FreeCADGui.getMainWindow().findChild(QtGui.QDockWidget, PANEL_NAME)
+    return panel if panel is not None and panel.isVisible() else None
 
 
 def show_analysis(reports):

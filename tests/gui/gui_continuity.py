@@ -32,6 +32,7 @@ from gui_harness import (OUTPUT, check, children, close_start_page, frame_from_t
                          window)
 
 SCREENSHOT = os.path.join(OUTPUT, "screenshot-continuity.png")
+CHAIN_SCREENSHOT = os.path.join(OUTPUT, "screenshot-chain.png")
 COMMAND = "Aesthetic_CheckContinuity"
 V = FreeCAD.Vector
 EXPECTED = ["G1", "G3", "G0", "none"]
@@ -119,6 +120,140 @@ def picked_rows(table):
     return sorted({i.row() for i in table.selectionModel().selectedRows()})
 
 
+def check_chain_analysis(document, profile):
+    """Analyze on the profile: its first four edges are one chain, plotted as one curve with
+    its joins as vertical lines labelled by class; the fifth (past the gap) alone."""
+    from freecad_aesthetic.core.chain import ChainReport
+    from freecad_aesthetic.core.colours import CONTINUITY_COLOURS
+    from freecad_aesthetic.gui import commands
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(document.Name, profile.Name)
+    before = report_text()
+    FreeCADGui.runCommand("Aesthetic_AnalyzeCurvature")
+    settle(1.0)
+    panel = window().findChild(QtGui.QDockWidget, "AestheticAnalysisPanel")
+    shown = panel.reports if panel else []
+    chains = [r for r in shown if isinstance(r, ChainReport)]
+    check("Analyze: the profile's chain is one curve in the panel, the edge past the gap "
+          "another", len(shown) == 2 and len(chains) == 1
+          and chains[0].names == [f"Profile.Edge{k}" for k in range(1, 5)]
+          and len(commands.last_reports) == 5, [getattr(r, "name", r) for r in shown])
+    chain = chains[0] if chains else None
+    lengths = [e.Length for e in profile.Shape.Edges[:4]]
+    check("the chain's arc length runs over its four edges (OCC's lengths)", chain is not None
+          and abs(chain.length - sum(lengths)) < 1e-9 * sum(lengths)
+          and np.allclose(chain.offsets, np.cumsum([0] + lengths), atol=1e-9),
+          chain and (chain.length, sum(lengths)))
+    axes = panel.figure.axes[0] if panel and panel.figure.axes else None
+    vertical = [line for line in (axes.lines if axes else [])
+                if len(set(line.get_xdata())) == 1 and tuple(line.get_color())[:3] in {
+                    CONTINUITY_COLOURS[c] for c in ("G0", "G1", "G3")}]
+    labels = sorted(t.get_text().strip() for t in (axes.texts if axes else []))
+    wanted = sorted(float(chain.offsets[k]) for k in (1, 2, 3)) if chain else []
+    check("κ(s): the joins as vertical lines at their s, labelled by class",
+          sorted(float(line.get_xdata()[0]) for line in vertical) == pytest_approx(wanted)
+          and labels == ["G0", "G1", "G3"], (labels, [line.get_xdata()[0] for line in vertical]))
+    news = report_text()[len(before):]
+    check("Report view: the chain's summary with its joins",
+          "Chain analysis: Profile.Edge1 .. Profile.Edge4" in news
+          and "join Profile.Edge3 -> Profile.Edge4: G0" in news, news[-600:])
+    check("status bar: one chain plotted as one curve", "1 chain(s)" in status_text(),
+          status_text())
+    check_read_out(document, profile, panel, chain)
+    FreeCADGui.runCommand("Aesthetic_ClearAnalysis")
+    panel.close()
+    check("Clear analysis removes the read-out's mark", readout_mark() is None)
+
+
+def readout_mark(label=False):
+    """The read-out's mark in the active view's scene graph: its point (and its label's
+    lines), or None."""
+    from freecad_aesthetic.gui.readout import READOUT_NAME
+    scene = FreeCADGui.ActiveDocument.ActiveView.getSceneGraph()
+    for node in children(scene):
+        if node.getName() == READOUT_NAME:
+            points = [c for c in children(node) if isinstance(c, coin.SoCoordinate3)]
+            point = tuple(points[0].point.getValues()[0].getValue())
+            texts = [c for c in children(node) if isinstance(c, coin.SoText2)]
+            lines = [str(x).strip() for x in texts[0].string.getValues()] if texts else []
+            return (point, lines) if label else point
+    return None
+
+
+def check_read_out(document, profile, panel, chain):
+    """A click on the arc (a selection with its picked point, as FreeCAD's picking gives
+    it) reads kappa, rho, alpha and s there; a click in the kappa(s) plot reads the chain
+    at that s and marks the point on the curve."""
+    from matplotlib.backend_bases import MouseEvent
+    angle = -math.pi / 4                         # on Edge2, the arc of radius 5 about (10, 5)
+    point = V(10 + 5 * math.cos(angle), 5 + 5 * math.sin(angle), 0)
+    FreeCADGui.Selection.clearSelection()
+    settle(0.3)         # FreeCAD echoes Console messages (the checks') in the status bar
+    FreeCADGui.Selection.addSelection(document.Name, profile.Name, "Edge2", point.x, point.y,
+                                      point.z)
+    settle(0.3)
+    text = status_text()
+    chain_s = 10 + 5 * (angle + math.pi / 2)
+    check("read-out on the arc: kappa, rho, alpha, s along the chain and the edge",
+          "κ = 0.2 1/mm" in text and "ρ = 5 mm" in text and "α = undefined" in text
+          and f"s = {chain_s:.6g} mm along Profile.Edge1 .. Profile.Edge4" in text, text)
+    mark, lines = readout_mark(label=True) or (None, [])
+    check("read-out: the spot marked in the 3D view, labelled", mark is not None
+          and np.allclose(mark, tuple(point), atol=COIN_ATOL)
+          and lines == ["kappa 0.2 1/mm", "rho 5 mm", "alpha -", f"s {chain_s:.4g} mm"],
+          (mark, lines))
+    marks = [a for a in panel._marks if hasattr(a, "get_xdata") and len(a.get_xdata()) == 1
+             and a.get_marker() == "X"]
+    check("read-out: the spot marked in the kappa and alpha plots",
+          marks and abs(marks[0].get_xdata()[0] - chain_s) < 1e-9
+          and abs(marks[0].get_ydata()[0] - 0.2) < 1e-12, [a.get_xydata() for a in marks])
+
+    settle(0.3)
+    axes = panel.axes[0]
+    s = 30.0                                     # on Edge4, the line from (10, 10)
+    x, y = axes.transData.transform((s, 0.0))
+    panel.canvas.callbacks.process("button_press_event", MouseEvent(
+        "button_press_event", panel.canvas, x, y, button=1))
+    settle(0.3)
+    line = profile.Shape.Edges[3]
+    along = line.valueAt(line.FirstParameter + (s - chain.offsets[3]))
+    mark = readout_mark()
+    check("a click in the kappa(s) plot marks its point on the curve (OCC's point at s)",
+          mark is not None and np.allclose(mark, tuple(along), atol=1e-4), (mark, along))
+    check("and reads it in the status bar", f"s = {s:.6g} mm along" in status_text()
+          and "κ = 0 1/mm" in status_text() and "ρ = ∞" in status_text(), status_text())
+    check("chain analysis screenshot saved", screenshot([CHAIN_SCREENSHOT])
+          and os.path.getsize(CHAIN_SCREENSHOT) > 50000)
+
+
+def check_comb_read_out(document, profile):
+    """With a comb on the arc and no analysis, a click on the arc reads it too."""
+    import freecad_aesthetic as fa
+    comb = fa.make_comb((profile, ["Edge2"]))
+    FreeCADGui.Selection.clearSelection()
+    settle(0.3)
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(document.Name, profile.Name, "Edge2", 15.0, 5.0, 0.0)
+    settle(0.3)
+    text = status_text()
+    check("read-out on a combed edge: kappa and rho of the arc, s along it",
+          "κ = 0.2 1/mm" in text and "ρ = 5 mm" in text
+          and f"Profile.Edge2, s = {5 * math.pi / 2:.6g} mm" in text, text)
+    check("the read-out's mark stays while the edge is selected", readout_mark() is not None)
+    document.removeObject(comb.Name)
+    FreeCADGui.Selection.clearSelection()
+    check("and goes when the selection is cleared", readout_mark() is None)
+
+
+def pytest_approx(values, tolerance=1e-6):
+    """A list equal to `values` within tolerance (this script runs without pytest)."""
+    class Close(list):
+        def __eq__(self, other):
+            return len(other) == len(self) and all(abs(a - b) <= tolerance
+                                                   for a, b in zip(self, other))
+    return Close(values)
+
+
 def run():
     from freecad_aesthetic.core.colours import CONTINUITY_COLOURS
     window().resize(QtGui.QApplication.primaryScreen().availableGeometry().size())
@@ -136,6 +271,7 @@ def run():
     document.recompute()
     frame_from_top(FreeCADGui.ActiveDocument.ActiveView, profile.Shape.BoundBox, margin=1.3)
 
+    check_chain_analysis(document, profile)
     FreeCADGui.Selection.clearSelection()
     before = report_text()
     FreeCADGui.runCommand(COMMAND)
@@ -148,6 +284,7 @@ def run():
     FreeCADGui.Selection.addSelection(document.Name, profile.Name)
     settle(0.1)
     FreeCADGui.runCommand(COMMAND)
+    told = status_text()     # before Qt's status tips of the panel's widgets can clear it
     settle(0.8)
     found = checks_in(document)
     check("one check made on the selected object", len(found) == 1, [o.Name for o in found])
@@ -157,8 +294,8 @@ def run():
           and form.isVisible() and QtGui.QApplication.activeModalWidget() is None)
     check("joins classed as built: G1, G3, G0, gap", list(obj.JoinClasses) == EXPECTED,
           list(obj.JoinClasses))
-    check("status bar: the count of each class", "4 joins" in status_text()
-          and "1 G0" in status_text() and "1 gap" in status_text(), status_text())
+    check("status bar: the count of each class", "4 joins" in told and "1 G0" in told
+          and "1 gap" in told, told)
     vertices = [tuple(profile.Shape.Edges[k].Vertexes[-1].Point) for k in range(4)]
     marks = drawn_marks(obj)
     check("a mark at each join, at OCC's vertex of the edge before it", len(marks) == 4
@@ -278,6 +415,8 @@ def run():
     check("Cancel puts the tolerance back and closes", not FreeCADGui.Control.activeDialog()
           and abs(obj.AngleTolerance.Value - 0.016) < 1e-12
           and document.UndoCount == undo_before, (obj.AngleTolerance, document.UndoCount))
+    profile = document.getObject("Profile")
+    check_comb_read_out(document, profile)
     news = report_text()
     check("no traceback in the Report view", "Traceback" not in news, news[-800:])
 
