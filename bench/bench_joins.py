@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
-"""fa.joins on a 200-edge chain against fa.analyze of each of its edges (issue 12's target:
-<= 1.2; printed and recorded, never asserted).
+"""fa.joins and fa.analyze_chain on a 200-edge chain against fa.analyze of each of its edges
+(issue 12's target: <= 1.2; printed and recorded, never asserted).
 
 Run:  /usr/bin/python3 bench/bench_joins.py [--edges N] [--repeats R]
 
@@ -52,6 +52,13 @@ def main():
           f"(target <= {TARGET_RATIO})")
     record(f"joins(), {args.edges}-edge chain, vs analyze() of each edge", joined * 1e3,
            alone * 1e3, TARGET_RATIO)
+    analysed = fa.analyze_chain(edges)
+    across = sum(p.joins for p in analysed.pieces)
+    chained, _ = best_time(lambda: fa.analyze_chain(edges).pieces, args.repeats)
+    print(f"fa.analyze_chain: {len(analysed.pieces)} pieces ({across} joins inside them), "
+          f"{chained * 1e3:.1f} ms: ratio {chained / alone:.3f} (target <= {TARGET_RATIO})")
+    record(f"analyze_chain(), {args.edges}-edge chain, vs analyze() of each edge",
+           chained * 1e3, alone * 1e3, TARGET_RATIO)
     twenty, _ = best_time(lambda: fa.joins(edges[:21]), args.repeats)
     print(f"20 joins: {twenty * 1e3:.1f} ms (expected order: under 50 ms)")
     return 0

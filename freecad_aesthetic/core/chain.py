@@ -22,10 +22,9 @@ import numpy as np
 
 from . import lcg
 from .joins import chain_joins, chain_normal, chains, edges_size, tolerances_with
-from .report import EXTREMUM_MARGIN, PIECE_SAMPLES, _unit_formats
+from .report import EXTREMUM_MARGIN, PIECE_SAMPLES, TRENDS, _unit_formats
 
 SMOOTH = ("G2", "G3")          # joins a monotone piece runs across
-FLIPPED = {"increasing": "decreasing", "decreasing": "increasing", "constant": "constant"}
 
 
 @dataclass(frozen=True)
@@ -125,12 +124,15 @@ class ChainReport:
         return np.abs(kappa) if self._signs[k] is None else self._signs[k] * kappa
 
     def _placed_parts(self, k):
-        report, back = self.reports[k], self.reversed[k]
+        """Edge k's pieces on the chain, from its exact features (`piece_bounds`: the LCG
+        fits of a piece that runs on across a join would be made for nothing)."""
+        back = self.reversed[k]
         parts = []
-        for j, p in enumerate(report.pieces):
-            s0, s1 = sorted(self._s(k, [p.s0, p.s1]).tolist())
-            kappa0, kappa1 = self._kappa(k, [p.curvature0, p.curvature1]).tolist()
-            parts.append(_Part(k, j, s0, s1, FLIPPED[p.trend] if back else p.trend,
+        for j, (s0, s1, trend, kappa0, kappa1) in enumerate(zip(*self.reports[k].piece_bounds)):
+            s0, s1 = sorted(self._s(k, [s0, s1]).tolist())
+            kappa0, kappa1 = self._kappa(k, [kappa0, kappa1]).tolist()
+            trend = TRENDS[-trend if back else trend]
+            parts.append(_Part(k, j, s0, s1, trend,
                                *((kappa1, kappa0) if back else (kappa0, kappa1))))
         return parts[::-1] if back else parts
 
@@ -237,34 +239,32 @@ class ChainReport:
     def _fit(self, parts, lo, hi):
         """(alpha min, max, LCG slope, intercept, R^2, LAC deviation) of a piece over several
         edges in its window [lo, hi], as `report` makes them for one curve's piece: samples
-        uniform in arc length, the deviation's norms added over the edges."""
-        s = np.linspace(lo, hi, PIECE_SAMPLES * len(parts))
-        edge, u = self.locate(np.where(s < 0, s + self.length, s))
-        alpha, x, y = (np.full(len(s), np.nan) for _ in range(3))
-        for k in np.unique(edge).tolist():
-            at = edge == k
-            alpha[at] = self.reports[k].alpha(u[at])
-            x[at], y[at] = self.reports[k].lcg(u[at])
+        uniform in arc length (each edge's share of them evaluated on its own field), the
+        deviation's norms added over the edges."""
+        ranges = []        # (field, span-space positions of the samples) per edge
+        for part, shift in _unwrapped(parts, self.length):
+            a, b = max(part.s0 + shift, lo), min(part.s1 + shift, hi)
+            if b <= a:
+                continue
+            count = max(8, round(PIECE_SAMPLES * len(parts) * (b - a) / (hi - lo)))
+            k = part.edge
+            local = np.linspace(a, b, count) - shift - self.offsets[k]
+            if self.reversed[k]:
+                local = self.reports[k].length - local[::-1]
+            field = self.reports[k].field
+            ranges.append((field, field.at_arc_length(local)))
+        alpha, x, y = (np.concatenate(c) for c in zip(*(lcg.alpha_and_lcg_points(f, v)
+                                                         for f, v in ranges)))
         slope, intercept, r2, _ = (float(c[0]) for c in lcg.fit_lines(x, y, [0]))
         residual = scale = 0.0
         if math.isfinite(slope):
-            for part in _unwrapped(parts, self.length):
-                a, b = max(part.s0, lo), min(part.s1, hi)
-                if b <= a:
-                    continue
-                k = part.edge
-                local = np.sort(np.array([a, b]) - self.offsets[k] + (
-                    self.length if part.s0 < 0 else 0.0))
-                if self.reversed[k]:
-                    local = np.sort(self.reports[k].length - local)
-                field = self.reports[k].field
-                v = field.at_arc_length(local)
-                norms = lcg.lac_deviation_norms(field, slope, v[:1], v[1:])
-                residual, scale = residual + norms[0][0] ** 2, scale + norms[1][0] ** 2
-        with np.errstate(all="ignore"):
-            return (float(np.nanmin(alpha)) if np.isfinite(alpha).any() else math.nan,
-                    float(np.nanmax(alpha)) if np.isfinite(alpha).any() else math.nan,
-                    slope, intercept, r2, math.sqrt(residual / scale) if scale > 0 else math.nan)
+            for field, v in ranges:
+                a, b = lcg.lac_deviation_norms(field, slope, v[:1], v[-1:])
+                residual, scale = residual + a[0] ** 2, scale + b[0] ** 2
+        finite = alpha[np.isfinite(alpha)]
+        return (float(finite.min()) if finite.size else math.nan,
+                float(finite.max()) if finite.size else math.nan,
+                slope, intercept, r2, math.sqrt(residual / scale) if scale > 0 else math.nan)
 
     # -- what the plots read (a CurvatureReport's names) ----------------------------------
     @property
@@ -421,16 +421,14 @@ def _sign(ends, reversed_, normal):
 
 
 def _unwrapped(parts, length):
-    """The parts of a piece with the ones before a closed chain's start shifted by -length,
-    so that their s increase along the piece."""
-    result, wrapped = [], any(b.s0 < a.s0 for a, b in zip(parts, parts[1:]))
+    """[(part, shift)]: the parts of a piece with the shift (-length or 0) that makes their s
+    increase along it (the parts before a closed chain's start come first, near its end)."""
+    shifts, shift = [], 0.0
     for index, part in enumerate(parts):
-        before_start = wrapped and all(b.s0 >= a.s0 for a, b in zip(parts[:index + 1],
-                                                                    parts[1:index + 1]))
-        result.append(_Part(part.edge, part.piece, part.s0 - length, part.s1 - length,
-                            part.trend, part.curvature0, part.curvature1)
-                      if before_start else part)
-    return result
+        if index and part.s0 < parts[index - 1].s0:    # the piece crosses the chain's start
+            shift = length
+        shifts.append(shift)
+    return [(part, shift - shifts[-1]) for part, shift in zip(parts, shifts)]
 
 
 def chain_reports(reports, ends, names, tolerances=None):

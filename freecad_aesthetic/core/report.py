@@ -146,13 +146,23 @@ class CurvatureReport:
     def _v(self, u):
         return self.field.to_span_space(self._to_curve(np.asarray(u, dtype=float)))
 
+    @functools.cached_property
+    def piece_bounds(self):
+        """The monotone pieces without their LCG fits: (s0, s1, trend, curvature0,
+        curvature1), each a list (s along the curve, trend +1 / -1 / 0 along u, curvature
+        just inside each end), from the exact features; what `pieces` also gives."""
+        field, boundaries = self.field, self._boundaries
+        s = field.arc_length(boundaries)
+        kappa0 = field.curvature(boundaries[:-1] + 1e-12)
+        kappa1 = field.curvature(boundaries[1:] - 1e-12)
+        return (s[:-1].tolist(), s[1:].tolist(), self.trends, kappa0.tolist(), kappa1.tolist())
+
     def _pieces(self, boundaries, trends, trimmed):
         """All pieces in one vectorised pass.  trimmed[j]: boundary j is an extremum or an
         inflection, so the samples keep EXTREMUM_MARGIN of the arc length away from it."""
         field = self.field
         v0, v1 = boundaries[:-1], boundaries[1:]
-        s = field.arc_length(boundaries)
-        s0, s1 = s[:-1], s[1:]
+        s0, s1, _, kappa0, kappa1 = (np.array(x) for x in self.piece_bounds)
         count = np.maximum(PIECE_SAMPLES,
                            (PIECE_SAMPLES / 4 * (np.ceil(v1) - np.floor(v0))).astype(int))
         starts = np.cumsum(count) - count
@@ -184,7 +194,6 @@ class CurvatureReport:
             deviation[fitted] = lcg.lac_deviations(field, fits[0][fitted], v[starts][fitted],
                                                    v[starts + count - 1][fitted])
         ends = np.asarray(self._from_curve(field.to_parameter(boundaries)), dtype=float)
-        kappa0, kappa1 = field.curvature(v0 + 1e-12), field.curvature(v1 - 1e-12)
         columns = [c.tolist() for c in (ends[:-1], ends[1:], s0, s1, kappa0, kappa1, alpha_min,
                                         alpha_max, *fits, deviation, first, last)]
         return [Piece(*row[:4], TRENDS[trend], *row[4:])
