@@ -5,7 +5,8 @@
     <name>Aesthetic</name>
     <message>
         <location filename="../freecad_aesthetic/gui/comb_commands.py" line="17"/>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="46"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="41"/>
+        <location filename="../freecad_aesthetic/gui/comb_viewprovider.py" line="50"/>
         <source>Curvature comb</source>
         <translation type="unfinished"></translation>
     </message>
@@ -30,98 +31,93 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="49"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="44"/>
         <source>Auto scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="50"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="45"/>
         <source>The tallest tooth is a fifth of the edges&apos; size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="55"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="50"/>
         <source>Tooth length per unit of the mode&apos;s quantity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="59"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="54"/>
         <source>Teeth up to 10x shorter or longer</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="61"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="56"/>
         <source>Flip side</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="62"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="57"/>
         <source>Teeth towards the centre of curvature (the concave side)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="76"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="71"/>
         <source>Refine</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="77"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="72"/>
         <source>More teeth where the curvature changes fast</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="79"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="74"/>
         <source>Envelope</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="80"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="75"/>
         <source>The curve through the tooth tips</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="81"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="76"/>
         <source>Markers</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="82"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="77"/>
         <source>Marks at the curvature extrema and inflections</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="87"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="82"/>
         <source>Scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="88"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="83"/>
         <source>Mode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="89"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="84"/>
         <source>Density</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="90"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="85"/>
         <source>Per span</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="91"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="86"/>
         <source>Spacing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="93"/>
+        <location filename="../freecad_aesthetic/gui/comb_panel.py" line="88"/>
         <source>Colouring</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/comb_viewprovider.py" line="204"/>
-        <source>Curvature comb: close the open task panel first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -218,25 +214,25 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="126"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="325"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="326"/>
         <source>feasible</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="127"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="326"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="327"/>
         <source>no segment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="128"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="327"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="328"/>
         <source>&lt;b&gt;Feasible.&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="129"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="328"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="329"/>
         <source>&lt;b&gt;No segment:&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
@@ -267,7 +263,7 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/panel.py" line="82"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="398"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="394"/>
         <source>Close</source>
         <translation type="unfinished"></translation>
     </message>
@@ -288,8 +284,8 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="99"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="196"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="245"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="194"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="246"/>
         <source>T-cubic segment</source>
         <translation type="unfinished"></translation>
     </message>
@@ -311,87 +307,87 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="155"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="370"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="366"/>
         <source>T-cubic maps</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="185"/>
+        <location filename="../freecad_aesthetic/gui/panel_viewprovider.py" line="47"/>
         <source>{}: close the open task panel first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="190"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="188"/>
         <source>Edit {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="37"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="38"/>
         <source>(The plot needs the Python package matplotlib: install it with the Addon Manager or pip.)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="60"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="61"/>
         <source>Colour: hue from α (blue α → −∞ next to a curvature maximum, green α ≈ 0.5, red α → +∞ next to a minimum); light where |κ| increases with t, saturated where it decreases.  Black: the curvature extrema (a segment must not cross one).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="226"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="227"/>
         <source>Reverse start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="227"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="228"/>
         <source>Reverse end</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="228"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="229"/>
         <source>Flip the tangent at the start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="229"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="230"/>
         <source>Flip the tangent at the end</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="249"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="250"/>
         <source>a (stretch)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="251"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="252"/>
         <source>c (shear)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="254"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="255"/>
         <source>Auto (straightest LCG)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="255"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="256"/>
         <source>Search a and c for the smallest spread of alpha along the segment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="385"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="381"/>
         <source>Left map: c =</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="388"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="384"/>
         <source>Right map: a =</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="391"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="387"/>
         <source>Curves (fig. 4)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="392"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="388"/>
         <source>The curves for a = {} at the left map&apos;s c, painted in the maps&apos; colours</source>
         <translation type="unfinished"></translation>
     </message>
@@ -406,128 +402,124 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="26"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="27"/>
         <source>Position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="28"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="29"/>
         <source>Angle</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="29"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="30"/>
         <source>Curvature jump</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="31"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="32"/>
         <source>dκ/ds jump</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
         <source>Join</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="33"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
         <source>Class</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
         <source>Gap (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="34"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
         <source>Angle (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
         <source>Δκ (%)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="35"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
         <source>Δκ′ (%)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="36"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="37"/>
         <source>gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="37"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="38"/>
         <source>G0 corner</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="38"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="39"/>
         <source>G1 tangent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="39"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="40"/>
         <source>G2 curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="40"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="41"/>
         <source>G3 curvature rate</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="41"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="42"/>
         <source>junction of 3+ edges</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="58"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="55"/>
+        <location filename="../freecad_aesthetic/gui/continuity_viewprovider.py" line="50"/>
         <source>Continuity check</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="79"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="76"/>
         <source>Class labels in the 3D view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="95"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="92"/>
         <source>Pick a join to select it in the 3D view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="131"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="128"/>
         <source>No joins: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="224"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="193"/>
         <source>Joins</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="231"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="200"/>
         <source>No joins: the edges do not meet.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="232"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="201"/>
         <source>1 join: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="233"/>
+        <location filename="../freecad_aesthetic/gui/continuity_panel.py" line="202"/>
         <source>{} joins: {}</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../freecad_aesthetic/gui/continuity_viewprovider.py" line="192"/>
-        <source>Check continuity: close the open task panel first.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -22,7 +22,7 @@ import numpy as np
 
 from . import lcg
 from .joins import chain_joins, chain_normal, chains, edges_size, tolerances_with
-from .report import EXTREMUM_MARGIN, PIECE_SAMPLES, TRENDS, _unit_formats
+from .report import EXTREMUM_MARGIN, PIECE_SAMPLES, TRENDS, _unit_formats, piece_text
 
 SMOOTH = ("G2", "G3")          # joins a monotone piece runs across
 
@@ -397,14 +397,8 @@ class ChainReport:
         for p in self.pieces:
             edges = p.edges[0] + (f" .. {p.edges[-1]} (across {p.joins} join(s))"
                                   if p.joins else "")
-            if p.trend == "constant":
-                lines.append(f"    s [{length(p.s0, '.6g')}, {length(p.s1, '.6g')}]  "
-                             f"constant curvature {curvature(p.curvature0)}; {edges}")
-                continue
             lines.append(f"    s [{length(p.s0, '.6g')}, {length(p.s1, '.6g')}]  "
-                         f"{p.trend:10s}  alpha [{p.alpha_min:.4g}, {p.alpha_max:.4g}]  "
-                         f"LCG slope {p.lcg_slope:.4g}  R^2 {p.lcg_r2:.5f}  deviation "
-                         f"{p.lac_deviation:.3g}; {edges}")
+                         f"{piece_text(p, curvature)}; {edges}")
         return "\n".join(lines)
 
     def __repr__(self):

@@ -374,20 +374,23 @@ class CurvatureReport:
             return "\n".join(lines)
         lines.append("  pieces (|kappa| trend, pointwise alpha range, fitted LCG slope, R^2, "
                      "LAC deviation = RMS alpha error of the fit):")
-        for p in self.pieces:
-            if p.trend == "constant":
-                lines.append(f"    u [{p.u0:.6g}, {p.u1:.6g}]  constant curvature "
-                             f"{curvature(p.curvature0)}")
-                continue
-            lines.append(f"    u [{p.u0:.6g}, {p.u1:.6g}]  {p.trend:10s}  alpha "
-                         f"[{p.alpha_min:.4g}, {p.alpha_max:.4g}]  LCG slope "
-                         f"{p.lcg_slope:.4g}  R^2 {p.lcg_r2:.5f}  deviation "
-                         f"{p.lac_deviation:.3g}")
+        lines += [f"    u [{p.u0:.6g}, {p.u1:.6g}]  {piece_text(p, curvature)}"
+                  for p in self.pieces]
         return "\n".join(lines)
 
     def __repr__(self):
         return (f"<CurvatureReport {self.name or 'curve'}: {len(self.extrema)} extrema, "
                 f"{len(self.inflections)} inflections, {len(self.pieces)} pieces>")
+
+
+def piece_text(piece, curvature):
+    """A piece's line of a summary after its range: trend, alpha range, LCG fit (or its
+    constant curvature, formatted by `curvature`)."""
+    if piece.trend == "constant":
+        return f"constant curvature {curvature(piece.curvature0)}"
+    return (f"{piece.trend:10s}  alpha [{piece.alpha_min:.4g}, {piece.alpha_max:.4g}]  LCG "
+            f"slope {piece.lcg_slope:.4g}  R^2 {piece.lcg_r2:.5f}  deviation "
+            f"{piece.lac_deviation:.3g}")
 
 
 def analyze_nurbs(degree, knots, poles, weights=None, normal=None, name=""):

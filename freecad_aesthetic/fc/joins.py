@@ -53,12 +53,7 @@ def edge_ends(report, placement=None):
 def joins(source, tolerances=None):
     """[core.joins.Join] of the edges of `source` (see `labelled_edges`), chain by chain, then
     the junctions and the gaps; tolerances: a dict overriding TOLERANCES' entries."""
-    where = "joins"
-    tolerances = arguments.tolerance(where, tolerances, TOLERANCES)
-    named = labelled_edges(source, where)
-    if not named:
-        raise ValueError(f"{where}: the source has no edges")
-    return joins_of(named, tolerances)
+    return joins_of(*_named_source("joins", source, tolerances))
 
 
 def joins_of(named, tolerances=None, reports=None):
@@ -70,12 +65,7 @@ def joins_of(named, tolerances=None, reports=None):
 
 def chains(source, tolerances=None):
     """[core.chain.ChainReport] of the chains of the edges of `source` (`labelled_edges`)."""
-    where = "analyze_chains"
-    tolerances = arguments.tolerance(where, tolerances, TOLERANCES)
-    named = labelled_edges(source, where)
-    if not named:
-        raise ValueError(f"{where}: the source has no edges")
-    return chains_of(named, tolerances)
+    return chains_of(*_named_source("analyze_chains", source, tolerances))
 
 
 def chains_of(named, tolerances=None, reports=None):
@@ -83,6 +73,15 @@ def chains_of(named, tolerances=None, reports=None):
     reports = _analysed(named, reports, "analyze_chains")
     return chain_reports(reports, [edge_ends(r) for r in reports],
                          [name for name, _ in named], tolerances)
+
+
+def _named_source(where, source, tolerances):
+    """([(name, edge)], tolerances) of a joins source, checked."""
+    tolerances = arguments.tolerance(where, tolerances, TOLERANCES)
+    named = labelled_edges(source, where)
+    if not named:
+        raise ValueError(f"{where}: the source has no edges")
+    return named, tolerances
 
 
 def _analysed(named, reports, where):

@@ -16,7 +16,7 @@ import FreeCADGui
 
 from ..fc.units import user_length_unit
 from .commands import QT_TRANSLATE_NOOP, translate
-from ..objects.base import recompute_alone
+from .panel_viewprovider import ObjectTaskPanel
 from ..objects.comb import COLOURINGS, DENSITY_MODES, MODES, SETTINGS, live_edit
 
 SETTING_NAMES = [name for _, name, _, _, _ in SETTINGS if name != "Sources"]
@@ -30,17 +30,12 @@ LEGEND = QT_TRANSLATE_NOOP("Aesthetic",
         "black ● max |κ|, black ■ min |κ|, magenta ● inflection.")
 
 
-class CombTaskPanel:
-    """Edits one CurvatureComb live.  opened_transaction: the caller opened the document's
-    transaction (the command that made the comb); otherwise the panel opens one."""
+class CombTaskPanel(ObjectTaskPanel):
+    """Edits one CurvatureComb live (its undo step: `ObjectTaskPanel`)."""
+    EDIT_TITLE, SETTINGS = "Edit curvature comb", SETTING_NAMES
 
     def __init__(self, obj, opened_transaction=False):
-        self.obj = obj
-        self.document = obj.Document
-        self.created = opened_transaction
-        if not opened_transaction:
-            self.document.openTransaction("Edit curvature comb")
-        self.saved = {name: getattr(obj, name) for name in SETTING_NAMES}
+        super().__init__(obj, opened_transaction)
         self.form = QtGui.QWidget()
         self.form.setObjectName("AestheticCombPanel")
         self.form.setWindowTitle(translate("Aesthetic", "Curvature comb"))
@@ -213,37 +208,12 @@ class CombTaskPanel:
         self._apply("DensityMode", text)
         self._enable_density()
 
-    # -- the task dialog's buttons -----------------------------------------------------------
-    def getStandardButtons(self):
-        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # no int(): PySide6
-
-    def accept(self):
+    # -- the task dialog's buttons (`ObjectTaskPanel`) ---------------------------------------
+    def finish(self):
         self._apply_pending_scale()
-        recompute_alone(self.obj)      # the Shape of the live edit, in the same undo step
-        self.document.commitTransaction()
-        self._close()
-        return True
 
-    def reject(self):
+    def stop(self):
         self._slider_timer.stop()
-        if self.created:      # Cancel of a creation leaves nothing (Draft's, PartDesign's way)
-            self.document.abortTransaction()
-            FreeCADGui.Control.closeDialog()
-            return True
-        for name, value in self.saved.items():
-            if getattr(self.obj, name) != value:
-                setattr(self.obj, name, value)
-        recompute_alone(self.obj)
-        self.document.abortTransaction()
-        self._close()
-        return True
-
-    def _close(self):
-        FreeCADGui.Control.closeDialog()
-        gui_document = FreeCADGui.getDocument(self.document.Name)
-        if gui_document is not None and gui_document.getInEdit() is not None:
-            gui_document.resetEdit()
-        self.document.recompute()
 
 
 def _combo(options):

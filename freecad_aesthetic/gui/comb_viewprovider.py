@@ -28,8 +28,8 @@ from scipy.spatial import cKDTree
 
 from ..objects.comb import tooth_colours
 from . import overlay, preferences
-from .commands import ICONS
-from .panel_viewprovider import PanelViewProvider
+from .commands import ICONS, QT_TRANSLATE_NOOP
+from .panel_viewprovider import OwnDisplayMode, PanelViewProvider
 
 COMB_NODE = "AestheticComb"
 DISPLAY_MODE = "Comb"
@@ -45,19 +45,17 @@ MARKERS = ("Shape", "MarkerPoints", "MarkerKinds", "Markers")
 DATA = set(GEOMETRY + COLOURS + MARKERS)
 
 
-class ViewProviderCurvatureComb(PanelViewProvider):
+class ViewProviderCurvatureComb(OwnDisplayMode, PanelViewProvider):
     ICON = os.path.join(ICONS, "AestheticComb.svg")
+    TITLE = QT_TRANSLATE_NOOP("Aesthetic", "Curvature comb")
+    DISPLAY_MODE = DISPLAY_MODE
 
     def __init__(self, vobj):
         vobj.Proxy = self
 
     def attach(self, vobj):
         self.Object = vobj.Object
-        self.root = coin.SoSeparator()
-        self.root.setName(COMB_NODE)
-        light = coin.SoLightModel()
-        light.model = coin.SoLightModel.BASE_COLOR
-        self.root.addChild(light)
+        self.root = self.unlit_root(COMB_NODE)
         self.teeth = _group("teeth")
         self.tooth_points = coin.SoCoordinate3()
         self.tooth_colours = coin.SoMaterial()
@@ -87,15 +85,6 @@ class ViewProviderCurvatureComb(PanelViewProvider):
         self.nearest_tip = np.zeros(0, dtype=int)    # per envelope vertex
         vobj.addDisplayMode(self.root, DISPLAY_MODE)
         self._refresh(DATA)
-
-    def getDisplayModes(self, vobj):
-        return [DISPLAY_MODE]
-
-    def getDefaultDisplayMode(self):
-        return DISPLAY_MODE
-
-    def setDisplayMode(self, mode):
-        return mode
 
     def updateData(self, obj, prop):
         super().updateData(obj, prop)
@@ -195,17 +184,9 @@ class ViewProviderCurvatureComb(PanelViewProvider):
             where = [tuple(p) for p, k in zip(points, kinds) if k == kind]
             self.markers.addChild(overlay.feature_markers(kind, where))
 
-    # -- editing -----------------------------------------------------------------------------
-    def open_panel(self, vobj):
-        import FreeCADGui
-        from .commands import tell, translate
+    def panel(self, obj):
         from .comb_panel import CombTaskPanel
-        if FreeCADGui.Control.activeDialog():
-            tell(translate("Aesthetic", "Curvature comb: close the open task panel first."),
-                 warning=True)
-            return False
-        FreeCADGui.Control.showDialog(CombTaskPanel(vobj.Object))
-        return True
+        return CombTaskPanel(obj)
 
 
 def _diagonal(points):

@@ -19,6 +19,7 @@ from ..core.colours import CONTINUITY_COLOURS
 from ..core.joins import ROUNDING
 from ..objects.base import recompute_alone
 from .commands import QT_TRANSLATE_NOOP, translate
+from .panel_viewprovider import ObjectTaskPanel
 from .continuity_viewprovider import CLASS_LABELS
 
 # (property, label, unit suffix, decimals, minimum, maximum, step)
@@ -42,17 +43,13 @@ LEGEND = (("none", QT_TRANSLATE_NOOP("Aesthetic", "gap")),
 
 
 
-class ContinuityTaskPanel:
-    """Shows and edits one ContinuityCheck.  opened_transaction: the caller opened the
-    document's transaction (the command that made the check); otherwise the panel opens one."""
+class ContinuityTaskPanel(ObjectTaskPanel):
+    """Shows and edits one ContinuityCheck (its undo step: `ObjectTaskPanel`)."""
+    EDIT_TITLE = "Edit continuity check"
+    SETTINGS = tuple(name for name, *_ in TOLERANCE_BOXES)
 
     def __init__(self, obj, opened_transaction=False):
-        self.obj = obj
-        self.document = obj.Document
-        self.created = opened_transaction
-        if not opened_transaction:
-            self.document.openTransaction("Edit continuity check")
-        self.saved = {name: getattr(obj, name) for name, *_ in TOLERANCE_BOXES}
+        super().__init__(obj, opened_transaction)
         self.form = QtGui.QWidget()
         self.form.setObjectName("AestheticContinuityPanel")
         self.form.setWindowTitle(translate("Aesthetic", "Continuity check"))
@@ -176,36 +173,8 @@ class ContinuityTaskPanel:
         if vobj is not None and "Labels" in vobj.PropertiesList:
             vobj.Labels = on
 
-    # -- the task dialog's buttons -------------------------------------------------------------
-    def getStandardButtons(self):
-        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # no int(): PySide6
-
-    def accept(self):
-        self.document.commitTransaction()
-        self._close()
-        return True
-
-    def reject(self):
-        if self.created:      # Cancel of a creation leaves nothing (Draft's, PartDesign's way)
-            FreeCADGui.Selection.removeObserver(self)
-            self.document.abortTransaction()
-            FreeCADGui.Control.closeDialog()
-            return True
-        for name, value in self.saved.items():
-            if _value(getattr(self.obj, name)) != _value(value):
-                setattr(self.obj, name, value)
-        recompute_alone(self.obj)
-        self.document.abortTransaction()
-        self._close()
-        return True
-
-    def _close(self):
+    def stop(self):      # (`ObjectTaskPanel`: OK and Cancel)
         FreeCADGui.Selection.removeObserver(self)
-        FreeCADGui.Control.closeDialog()
-        gui_document = FreeCADGui.getDocument(self.document.Name)
-        if gui_document is not None and gui_document.getInEdit() is not None:
-            gui_document.resetEdit()
-        self.document.recompute()
 
 
 def _value(quantity):

@@ -28,8 +28,8 @@ import FreeCAD
 import FreeCADGui
 
 from ..core.colours import CONTINUITY_COLOURS
-from .commands import ICONS
-from .panel_viewprovider import PanelViewProvider
+from .commands import ICONS, QT_TRANSLATE_NOOP
+from .panel_viewprovider import OwnDisplayMode, PanelViewProvider
 from . import preferences
 
 JOINS_NODE = "AestheticJoins"
@@ -45,8 +45,10 @@ MARK_GROWTH, OUTLINE_GROWTH, RING_GROWTH, RING_WIDTH = 6, 4, 14, 3
 OUTLINE_COLOUR = (0.1, 0.1, 0.1)
 
 
-class ViewProviderContinuityCheck(PanelViewProvider):
+class ViewProviderContinuityCheck(OwnDisplayMode, PanelViewProvider):
     ICON = os.path.join(ICONS, "AestheticContinuity.svg")
+    TITLE = QT_TRANSLATE_NOOP("Aesthetic", "Continuity check")
+    DISPLAY_MODE = DISPLAY_MODE
 
     def __init__(self, vobj):
         vobj.Proxy = self
@@ -60,11 +62,7 @@ class ViewProviderContinuityCheck(PanelViewProvider):
 
     def attach(self, vobj):
         self.Object = vobj.Object
-        self.root = coin.SoSeparator()
-        self.root.setName(JOINS_NODE)
-        light = coin.SoLightModel()
-        light.model = coin.SoLightModel.BASE_COLOR
-        self.root.addChild(light)
+        self.root = self.unlit_root(JOINS_NODE)
         self.points = coin.SoCoordinate3()
         self.root.addChild(self.points)
         self.colours = coin.SoMaterial()
@@ -86,15 +84,6 @@ class ViewProviderContinuityCheck(PanelViewProvider):
         vobj.addDisplayMode(self.root, DISPLAY_MODE)
         SELECTION_RINGS.views.add(self)
         self.redraw()
-
-    def getDisplayModes(self, vobj):
-        return [DISPLAY_MODE]
-
-    def getDefaultDisplayMode(self):
-        return DISPLAY_MODE
-
-    def setDisplayMode(self, mode):
-        return mode
 
     def getElement(self, detail):
         """'VertexN' of a picked mark (FreeCAD names the selection with it)."""
@@ -184,16 +173,9 @@ class ViewProviderContinuityCheck(PanelViewProvider):
         self.selected.markerIndex.setNum(count)
         self.selected.numPoints = count if chosen else 0
 
-    # -- editing -----------------------------------------------------------------------------
-    def open_panel(self, vobj):
-        from .commands import tell, translate
+    def panel(self, obj):
         from .continuity_panel import ContinuityTaskPanel
-        if FreeCADGui.Control.activeDialog():
-            tell(translate("Aesthetic", "Check continuity: close the open task panel first."),
-                 warning=True)
-            return False
-        FreeCADGui.Control.showDialog(ContinuityTaskPanel(vobj.Object))
-        return True
+        return ContinuityTaskPanel(obj)
 
 
 class SelectionRings:

@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
-"""The base of the view providers whose objects are edited in a task panel."""
+"""The base of the view providers whose objects are edited in a task panel, and of those
+panels' undo step."""
 import functools
 
 import FreeCADGui
 from PySide import QtCore, QtGui
+
+from ..objects.base import recompute_alone
 
 BADGE_COLOUR = "#e8a000"      # FreeCAD's warning amber: an ordinary problem, not a fault
 
@@ -12,10 +15,11 @@ class PanelViewProvider:
     """Double-click opens the task panel (FreeCAD's edit mode 0), closing the panel ends the
     edit; other edit modes (Transform, ...) stay FreeCAD's.  The tree icon (ICON, a path) gets a
     warning badge while the object reports a problem (`FeatureProxy.has_problem`: its Status
-    says which).  Subclasses define open_panel(vobj) -> bool and set self.Object in attach.
-    No state to save: dumps/loads (FreeCAD 0.21, 1.x) and __getstate__/__setstate__ (0.20)
-    return and take None."""
+    says which).  Subclasses set TITLE (the object's kind, for messages), define panel(obj)
+    (its task panel) and set self.Object in attach.  No state to save: dumps/loads (FreeCAD
+    0.21, 1.x) and __getstate__/__setstate__ (0.20) return and take None."""
     ICON = ""
+    TITLE = ""
 
     def getIcon(self):
         return problem_icon(self.ICON) if self._has_problem() else self.ICON
@@ -28,6 +32,21 @@ class PanelViewProvider:
         obj = getattr(self, "Object", None)
         has_problem = getattr(getattr(obj, "Proxy", None), "has_problem", None)
         return bool(has_problem and has_problem(obj))
+
+    def open_panel(self, vobj):
+        if not self.can_open_panel():
+            return False
+        FreeCADGui.Control.showDialog(self.panel(vobj.Object))
+        return True
+
+    def can_open_panel(self):
+        """False, with a message, while another task panel is open."""
+        if not FreeCADGui.Control.activeDialog():
+            return True
+        from .commands import tell, translate
+        tell(translate("Aesthetic", "{}: close the open task panel first.").format(
+            translate("Aesthetic", self.TITLE)), warning=True)
+        return False
 
     def doubleClicked(self, vobj):
         FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
@@ -50,6 +69,94 @@ class PanelViewProvider:
 
     __getstate__ = dumps
     __setstate__ = loads
+
+
+class OwnDisplayMode:
+    """For a view provider that draws its object in a Coin node of its own (`unlit_root`),
+    shown as display mode DISPLAY_MODE (Part's modes would draw the Shape itself)."""
+    DISPLAY_MODE = ""
+
+    def getDisplayModes(self, vobj):
+        return [self.DISPLAY_MODE]
+
+    def getDefaultDisplayMode(self):
+        return self.DISPLAY_MODE
+
+    def setDisplayMode(self, mode):
+        return mode
+
+    @staticmethod
+    def unlit_root(name):
+        """The root separator of the drawing: its colours exact, not shaded."""
+        from pivy import coin
+        root = coin.SoSeparator()
+        root.setName(name)
+        light = coin.SoLightModel()
+        light.model = coin.SoLightModel.BASE_COLOR
+        root.addChild(light)
+        return root
+
+
+class ObjectTaskPanel:
+    """The undo step of a task panel that edits one object live (the comb's, the continuity
+    check's): opened_transaction: the caller opened the document's transaction (the command
+    that made the object); otherwise the panel opens one, named EDIT_TITLE.  OK keeps the
+    changes in it; Cancel removes an object just made, or puts back the SETTINGS (property
+    names) it had.  Subclasses may extend finish (before OK: pending edits) and stop (before
+    either: timers, observers)."""
+    EDIT_TITLE = ""
+    SETTINGS = ()
+
+    def __init__(self, obj, opened_transaction=False):
+        self.obj = obj
+        self.document = obj.Document
+        self.created = opened_transaction
+        if not opened_transaction:
+            self.document.openTransaction(self.EDIT_TITLE)
+        self.saved = {name: getattr(obj, name) for name in self.SETTINGS}
+
+    def getStandardButtons(self):
+        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # no int(): PySide6
+
+    def finish(self):
+        """The last edits before OK."""
+
+    def stop(self):
+        """Before the panel closes either way."""
+
+    def accept(self):
+        self.finish()
+        self.stop()
+        recompute_alone(self.obj)      # what the live edits left out, in the same undo step
+        self.document.commitTransaction()
+        self._close()
+        return True
+
+    def reject(self):
+        self.stop()
+        if self.created:      # Cancel of a creation leaves nothing (Draft's, PartDesign's way)
+            self.document.abortTransaction()
+            FreeCADGui.Control.closeDialog()
+            return True
+        for name, value in self.saved.items():
+            if getattr(self.obj, name) != value:
+                setattr(self.obj, name, value)
+        recompute_alone(self.obj)
+        self.document.abortTransaction()
+        self._close()
+        return True
+
+    def _close(self):
+        close_task_panel(self.document)
+        self.document.recompute()
+
+
+def close_task_panel(document):
+    """Close the task dialog and leave edit mode if a double click opened it (unsetEdit)."""
+    FreeCADGui.Control.closeDialog()
+    gui_document = FreeCADGui.getDocument(document.Name)
+    if gui_document is not None and gui_document.getInEdit() is not None:
+        gui_document.resetEdit()
 
 
 @functools.lru_cache(maxsize=None)

@@ -181,9 +181,7 @@ class SegmentViewProvider(PanelViewProvider):
         return "Flat Lines"
 
     def open_panel(self, vobj):
-        if FreeCADGui.Control.activeDialog():
-            tell(translate("Aesthetic", "{}: close the open task panel first.").format(
-                translate("Aesthetic", self.TITLE)), warning=True)
+        if not self.can_open_panel():
             return False
         panel = self.panel(vobj.Object)    # before the transaction: it may not open
         vobj.Object.Document.openTransaction(

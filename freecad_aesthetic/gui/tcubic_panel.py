@@ -25,6 +25,7 @@ from ..core import tcubic
 from ..core.colours import aesthetic_colours
 from ..core.hermite import hermite_data
 from .commands import QT_TRANSLATE_NOOP, translate
+from .panel_viewprovider import close_task_panel
 
 try:
     from matplotlib.figure import Figure
@@ -354,12 +355,7 @@ class TCubicTaskPanel:
         return True
 
     def _close(self):
-        """Leave edit mode (opened by a double click) or close the dialog (the command's)."""
-        gui_document = FreeCADGui.getDocument(self.document.Name)
-        if gui_document is not None and gui_document.getInEdit() is not None:
-            gui_document.resetEdit()
-        else:
-            FreeCADGui.Control.closeDialog()
+        close_task_panel(self.document)
 
 
 # -- the maps dock ----------------------------------------------------------------------------
