@@ -205,3 +205,45 @@ def test_several_chains_are_refused_by_analyze_chain_and_listed_by_analyze_chain
     assert [len(c.names) for c in fa.analyze_chains(apart)] == [1, 1]
     with pytest.raises(TypeError):
         fa.analyze_chain(42)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_splines_cut_anywhere_are_their_uncut_selves(seed):
+    """A seeded random B-spline (degree 2..5, rational or not, planar or 3-D, any scale) cut
+    at random parameters and at a knot, shuffled and some reversed: the chain has the uncut
+    curve's length, and its extrema, inflections and jumps where the uncut curve has them
+    (a cut at a knot where the curvature jumps is a G1 join, and the jump is the join)."""
+    rng = np.random.default_rng(100 + seed)
+    degree = 2 + seed % 4           # degree 2 too: C1 at the cut knot, a curvature jump
+    count = degree + 1 + int(rng.integers(2, 8))
+    poles = rng.normal(size=(count, 3)) * 10.0 ** rng.uniform(-3, 3)
+    if seed % 2:
+        poles[:, 2] = 0.0
+    weights = list(rng.uniform(0.5, 2, count)) if seed % 3 == 0 else [1.0] * count
+    inner = count - degree + 1
+    knots = [0.0, *np.sort(rng.uniform(0.1, 0.9, inner - 2)), 1.0]
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([V(*p) for p in poles], [degree + 1, *[1] * (inner - 2),
+                                                           degree + 1], knots, False, degree,
+                                   weights)
+    cuts = sorted({*rng.uniform(0.05, 0.95, 3).round(6), float(knots[1])})
+    order = rng.permutation(len(cuts) + 1)
+    scale = float(np.abs(poles).max())
+    whole = fa.analyze(curve.toShape())
+    chain = fa.analyze_chain(cut(curve, cuts, order, set(order[::2].tolist())),
+                             tolerances={"position": 1e-7 * scale})
+    assert len(chain.names) == len(cuts) + 1 and not chain.closed
+    assert chain.length == pytest.approx(whole.length, rel=1e-9)
+    to_whole, _ = along(chain, whole)
+
+    def places(features):
+        return sorted(to_whole([f.s for f in features]).tolist())
+    tolerance = 1e-7 * whole.length
+    assert places(chain.extrema) == pytest.approx(sorted(e.s for e in whole.extrema),
+                                                  abs=tolerance)
+    assert places(chain.inflections) == pytest.approx(
+        sorted(whole.arc_length(np.array(whole.inflections)).tolist()), abs=tolerance)
+    assert places(chain.jumps) == pytest.approx(sorted(d.s for d in whole.discontinuities),
+                                                abs=tolerance)
+    assert sum(p.s1 - p.s0 for p in chain.pieces) == pytest.approx(chain.length, rel=1e-9)
+    assert len(chain.pieces) == len(whole.pieces)

@@ -119,3 +119,10 @@ def test_a_real_step_file_is_checked_whole(tmp_path):
     (result,) = json.load(open(tmp_path / "abc.json"))["files"]
     assert len(result["edges"]) > 200 and all("error" not in j for j in result["joins"])
     assert all(all(map(math.isfinite, j["point"])) for j in result["joins"])
+    # Each face boundary as one curve: its pieces cover it end to end, its features lie on it.
+    assert result["chains"] and sum(len(c["edges"]) for c in result["chains"]) >= 200
+    for chain in result["chains"]:
+        length = chain["length"]
+        covered = sum(p["s1"] - p["s0"] for p in chain["pieces"])
+        assert covered == pytest.approx(length, rel=1e-9, abs=1e-12), chain["wire"]
+        assert all(-1e-9 * length <= f["s"] <= length * (1 + 1e-9) for f in chain["features"])
