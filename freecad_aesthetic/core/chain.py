@@ -386,8 +386,10 @@ class ChainReport:
                      f"extremum(a), {len(self.inflections)} inflection(s), {len(self.jumps)} "
                      "jump(s)")
         for f in sorted(self.extrema + self.inflections + self.jumps, key=lambda f: f.s):
-            where = (f"join {' -> '.join(f.join.edges)}" if f.at_join
+            where = (f"{f.join.continuity} join {' -> '.join(f.join.edges)}" if f.at_join
                      else f"{f.edge}, u = {f.u:.10g}")
+            if f.at_join and f.join.continuity == "G0":
+                where += f", tangent turns {math.degrees(f.join.angle):.3g} deg"
             value = (f"kappa {curvature(f.curvature)} -> {curvature(f.curvature_after)}"
                      if f.kind == "jump" else "" if f.kind == "inflection"
                      else f"kappa = {curvature(f.curvature)}")
