@@ -1,0 +1,114 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+"""core.lac_blend, the two-piece G2 LAC blend with alpha given (issue 13's kernel): blends
+made from known pieces are recovered, and what is found is checked by finite differences of
+its points, not by the solver's own equation: tangents and radii at the ends and on both
+sides of the junction, and each piece's LCG a line of slope alpha."""
+import math
+
+import numpy as np
+import pytest
+
+from freecad_aesthetic.core import lac_blend as lb
+
+def known_blend(rng):
+    """(alpha, data, the generating pieces): random alpha in [-2, 3], turning, split and
+    radii; the data is the ends of the two pieces made from them."""
+    while True:
+        alpha = rng.uniform(-2, 3)
+        turn, f = rng.uniform(0.3, 2.5), rng.uniform(0.2, 0.8)
+        r0, rm, r1 = np.exp(rng.uniform(-1.5, 1.5, 3))
+        phi0 = rng.uniform(-math.pi, math.pi)
+        z0 = complex(*rng.normal(size=2))
+        first, second = lb.pieces_of(alpha, z0, phi0, r0, 0j, phi0 + turn, r1, f, math.log(rm))
+        z1 = complex(second.point(second.turn))
+        if np.isfinite(z1):
+            return alpha, (z0, phi0, r0, z1, phi0 + turn, r1), (first, second, f)
+
+
+def finite_difference_frame(piece, theta, h=1e-5):
+    """(tangent angle, radius of curvature) of a piece's points at theta by central
+    differences: angle of dz, |dz|^3 / (dz x d2z)."""
+    z = piece.point(np.array([theta - h, theta, theta + h]))
+    d1, d2 = (z[2] - z[0]) / (2 * h), (z[2] - 2 * z[1] + z[0]) / h ** 2
+    return math.atan2(d1.imag, d1.real), abs(d1) ** 3 / (d1.real * d2.imag - d1.imag * d2.real)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_a_known_blend_is_recovered(seed):
+    rng = np.random.default_rng(seed)
+    alpha, data, (first, second, f) = known_blend(rng)
+    z0, phi0, r0, z1, phi1, r1 = data
+    (found,) = lb.two_piece_blends(alpha, *data)
+    chord = abs(z1 - z0)
+    assert abs(found.junction - first.point(first.turn)) <= 1e-9 * chord
+    assert found.f == pytest.approx(f, abs=1e-9)
+    for mine, theirs in zip(found.pieces, (first, second)):
+        assert mine.lam == pytest.approx(theirs.lam, rel=1e-9, abs=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_the_blend_meets_the_data_g2_by_finite_differences(seed):
+    """The points' own tangent angle (by differences, extrapolated to the ends) meets the data
+    and is continuous at the junction; their radius of curvature (by differences, inside the
+    pieces, where no end's singularity spoils them) is the pieces' closed form, which meets
+    the data's radii at the ends and is continuous at the junction."""
+    rng = np.random.default_rng(1000 + seed)
+    alpha, data, _ = known_blend(rng)
+    z0, phi0, r0, z1, phi1, r1 = data
+    (blend,) = lb.two_piece_blends(alpha, *data)
+    first, second = blend.pieces
+    chord = abs(z1 - z0)
+    assert abs(complex(first.point(0.0)) - z0) <= 1e-12 * chord
+    assert abs(complex(second.point(second.turn)) - z1) <= 10 * lb.ROOT_RTOL * chord
+
+    def angle_at(piece, theta, inward, h=1e-4):
+        near = finite_difference_frame(piece, theta + inward * h * piece.turn, 1e-6)[0]
+        far = finite_difference_frame(piece, theta + 2 * inward * h * piece.turn, 1e-6)[0]
+        return 2 * near - far
+    for got, wanted in ((angle_at(first, 0.0, 1), phi0),
+                        (angle_at(second, second.turn, -1), phi1),
+                        (angle_at(first, first.turn, -1), angle_at(second, 0.0, 1))):
+        assert math.remainder(got - wanted, 2 * math.pi) == pytest.approx(0, abs=1e-7)
+
+    def radius(piece, theta):
+        return piece.radius * float(piece.curve.radius(theta))
+    for piece in blend.pieces:
+        for theta in np.linspace(0.2, 0.8, 4) * piece.turn:
+            assert finite_difference_frame(piece, theta, 1e-5)[1] == pytest.approx(
+                radius(piece, theta), rel=1e-5)        # the differences' own error
+    assert radius(first, 0.0) == pytest.approx(r0, rel=1e-12)
+    assert radius(second, second.turn) == pytest.approx(r1, rel=1e-12)
+    assert radius(first, first.turn) == pytest.approx(radius(second, 0.0), rel=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_each_piece_has_a_straight_lcg_of_slope_alpha(seed):
+    """From the points alone: s by summing |dz|, rho = ds/dtheta by differences, and the LCG
+    log(rho |ds/drho|) against log rho fitted by a line: slope alpha."""
+    rng = np.random.default_rng(2000 + seed)
+    alpha, data, _ = known_blend(rng)
+    (blend,) = lb.two_piece_blends(alpha, *data)
+    for piece in blend.pieces:
+        theta = np.linspace(0.05, 0.95, 4001) * piece.turn
+        z = piece.point(theta)
+        s = np.concatenate([[0], np.cumsum(np.abs(np.diff(z)))])
+        rho = np.gradient(s, theta)
+        if np.ptp(np.log(rho)) < 0.05:
+            continue                      # (nearly) a circle: its LCG is a point
+        inner = slice(20, -20)            # one-sided differences at the ends
+        x = np.log(rho)[inner]
+        y = np.log(rho * np.abs(np.gradient(s, rho)))[inner]
+        assert np.polyfit(x, y, 1)[0] == pytest.approx(alpha, abs=1e-3)
+
+
+def test_bad_data_raises_value_errors():
+    with pytest.raises(ValueError, match="turning"):
+        lb.two_piece_blends(0.5, 0j, 0.0, 1.0, 1 + 0j, 0.0, 1.0)
+    with pytest.raises(ValueError, match="radii"):
+        lb.two_piece_blends(0.5, 0j, 0.0, -1.0, 1 + 0j, 1.0, 1.0)
+
+
+def test_data_no_blend_meets_gives_none():
+    """The end behind the start for a turning of 0.5 rad: no blend, an empty list (the API
+    turns it into an InfeasibleHermite)."""
+    assert lb.two_piece_blends(0.5, 0j, 0.0, 1.0, -1 + 0j, 0.5, 1.0, every=True) == []
