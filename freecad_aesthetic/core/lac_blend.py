@@ -25,12 +25,21 @@ from a grid of starts, in (logit f, log r_m) so that every iterate is a blend; e
 polished to rounding and kept if its residual is below ROOT_RTOL of the chord.  Each piece is
 an LAC, so its curvature is monotone: the blend has at most one curvature extremum, at the
 junction, where the two pieces' trends differ.
+
+With alpha free the blends form a one-parameter family (12 conditions, 13 unknowns).  The
+choice (`g3_blend`): the alpha where dkappa/ds does not jump at the junction (the blend is G3
+inside), else the alpha of the smallest jump (along ALPHA_GRID, then refined).  A blend that
+is G3 at its junction is one LAC (same alpha, and the two pieces' lam agree once scaled to a
+common radius), so there every split point of that LAC is a root: the two-piece solve
+degenerates next to that alpha (its jump is good to about 1e-5 only).  `one_lac` finds that
+alpha exactly instead, from the single LAC's end position (its end radius and turning fix
+its lam for each alpha), and is tried first.
 """
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
+from scipy.optimize import brentq, minimize_scalar, root
 from scipy.special import expit
 
 from .lac import LogAestheticCurve, _expm1_ratio
@@ -39,6 +48,8 @@ ROOT_RTOL = 1e-12                 # residual of a root, of the chord
 STARTS_F = (0.15, 0.3, 0.5, 0.7, 0.85)
 STARTS_LOG_RADIUS = (-2.0, -0.5, 0.0, 0.5, 2.0)   # offsets from the ends' mean log radius
 SAME_ROOT = 1e-7                  # roots closer than this (in f and log r_m) are one
+MAX_EVALUATIONS = 120             # per start: a root converges in far fewer
+ALPHA_GRID = tuple(np.linspace(-3.0, 5.0, 33).tolist())   # where g3_blend looks for alpha
 
 
 @dataclass(frozen=True)
@@ -129,7 +140,8 @@ def two_piece_blends(alpha, z0, phi0, r0, z1, phi1, r1, every=False):
         if found and not every:
             break
         start = [math.log(f / (1 - f)), middle + offset]
-        result = root(residual, start, method="hybr", options={"xtol": 1e-15})
+        result = root(residual, start, method="hybr", options={"xtol": 1e-15,
+                                                               "maxfev": MAX_EVALUATIONS})
         miss = float(np.hypot(*residual(result.x)))
         if not miss <= ROOT_RTOL:
             continue
@@ -140,3 +152,75 @@ def two_piece_blends(alpha, z0, phi0, r0, z1, phi1, r1, every=False):
         pieces = pieces_of(alpha, z0, phi0, r0, z1, phi1, r1, f_root, log_radius)
         found.append(Blend(float(alpha), pieces, f_root, pieces[1].start, miss))
     return sorted(found, key=lambda b: b.f)
+
+
+def slope_jump(blend, chord):
+    """The jump of dkappa/ds at the junction, (B's - A's) x chord^2 (unit-free): zero where
+    the blend is G3 inside.  A placed piece of radius r rho(theta) has dkappa/ds =
+    -lam rho^(-1 - alpha) / r^2."""
+    first, second = blend.pieces
+    ratio = first.end_radius() / first.radius
+    before = -first.lam * ratio ** (-1 - blend.alpha) / first.radius ** 2
+    after = -second.lam / second.radius ** 2
+    return (after - before) * chord ** 2
+
+
+def g3_blend(z0, phi0, r0, z1, phi1, r1, alphas=ALPHA_GRID):
+    """The blend of the alpha that makes it G3 inside, or the smallest jump of dkappa/ds at
+    the junction (module docstring): (Blend, jump), None when no alpha of the grid gives a
+    blend.  First the single LAC (`one_lac`, G3 wherever it is split), then the two-piece
+    blends along the grid."""
+    for bracket in zip(alphas, alphas[1:]):
+        one = one_lac(z0, phi0, r0, z1, phi1, r1, bracket)
+        if one is not None:
+            return one, 0.0
+    chord = abs(z1 - z0)
+
+    def solved(alpha):
+        found = two_piece_blends(alpha, z0, phi0, r0, z1, phi1, r1)
+        return found[0] if found else None
+
+    def jump(alpha):
+        blend = solved(alpha)
+        return math.nan if blend is None else slope_jump(blend, chord)
+    values = [jump(a) for a in alphas]
+    finite = [(abs(j), a) for a, j in zip(alphas, values) if math.isfinite(j)]
+    if not finite:
+        return None
+    _, best = min(finite)
+    step = alphas[1] - alphas[0]
+    result = minimize_scalar(lambda x: abs(_finite(jump(x))), bounds=(best - step, best + step),
+                             method="bounded", options={"xatol": 1e-10})
+    return solved(result.x), jump(result.x)
+
+
+def one_lac(z0, phi0, r0, z1, phi1, r1, bracket):
+    """The blend that is one LAC (G3 inside: any split of it is a two-piece blend, so the
+    two-piece roots degenerate there and its alpha is found this way instead): the alpha in
+    `bracket` whose single LAC from (z0, phi0, r0) turning phi1 - phi0 to radius r1 ends at
+    z1, as a Blend split at half its turning; None if there is none."""
+    turn, chord = phi1 - phi0, z1 - z0
+
+    def end(alpha):
+        with np.errstate(all="ignore"):
+            piece = piece_between(alpha, z0, phi0, r0, turn, r1)
+            return complex(piece.point(turn))
+
+    def side(alpha):         # where the end lies across the chord
+        miss = end(alpha)
+        return (((miss - z0) / chord).imag if np.isfinite(miss) else math.nan)
+    a, b = bracket
+    if not side(a) * side(b) < 0:
+        return None
+    alpha = brentq(side, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
+    miss = abs(end(alpha) - z1) / abs(chord)
+    if not miss <= ROOT_RTOL:
+        return None
+    whole = piece_between(alpha, z0, phi0, r0, turn, r1)
+    middle = math.log(whole.radius * float(whole.curve.radius(turn / 2)))
+    pieces = pieces_of(alpha, z0, phi0, r0, z1, phi1, r1, 0.5, middle)
+    return Blend(float(alpha), pieces, 0.5, pieces[1].start, miss)
+
+
+def _finite(x):
+    return x if math.isfinite(x) else 1e30

@@ -112,3 +112,37 @@ def test_data_no_blend_meets_gives_none():
     """The end behind the start for a turning of 0.5 rad: no blend, an empty list (the API
     turns it into an InfeasibleHermite)."""
     assert lb.two_piece_blends(0.5, 0j, 0.0, 1.0, -1 + 0j, 0.5, 1.0, every=True) == []
+
+
+def g3_data(rng):
+    """(alpha, data) of one LAC (a blend G3 at its junction), split anywhere."""
+    while True:
+        alpha = rng.uniform(-2, 3)
+        turn = rng.uniform(0.4, 2.4)
+        r0, r1 = np.exp(rng.uniform(-1.2, 1.2, 2))
+        whole = lb.piece_between(alpha, 0j, 0.0, r0, turn, r1)
+        z1 = complex(whole.point(turn))
+        if np.isfinite(z1):
+            return alpha, (0j, 0.0, r0, z1, turn, r1)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_with_alpha_free_g3_data_gives_back_its_alpha(seed):
+    alpha, data = g3_data(np.random.default_rng(3000 + seed))
+    blend, jump = lb.g3_blend(*data)
+    assert blend.alpha == pytest.approx(alpha, abs=1e-9) and jump == 0.0
+    assert abs(lb.slope_jump(blend, abs(data[3] - data[0]))) < 1e-9
+
+
+def test_with_alpha_free_g2_data_gives_the_smallest_jump():
+    """Data of a two-piece blend that is not G3: the chosen alpha's jump is no larger than
+    that of the generating alpha, or of its neighbours on the grid."""
+    alpha, data, _ = known_blend(np.random.default_rng(7))
+    chord = abs(data[3] - data[0])
+    blend, jump = lb.g3_blend(*data)
+    assert abs(jump) == pytest.approx(abs(lb.slope_jump(blend, chord)), rel=1e-12)
+    (generating,) = lb.two_piece_blends(alpha, *data)
+    assert abs(jump) <= abs(lb.slope_jump(generating, chord)) + 1e-12
+    for nearby in (blend.alpha - 0.05, blend.alpha + 0.05):
+        found = lb.two_piece_blends(nearby, *data)
+        assert not found or abs(jump) <= abs(lb.slope_jump(found[0], chord)) + 1e-12
