@@ -10,6 +10,7 @@ import Part
 import pytest
 
 import freecad_aesthetic as fa
+from random_curves import random_bspline
 
 V = FreeCAD.Vector
 Z = V(0, 0, 1)
@@ -215,17 +216,7 @@ def test_random_splines_cut_anywhere_are_their_uncut_selves(seed):
     (a cut at a knot where the curvature jumps is a G1 join, and the jump is the join)."""
     rng = np.random.default_rng(100 + seed)
     degree = 2 + seed % 4           # degree 2 too: C1 at the cut knot, a curvature jump
-    count = degree + 1 + int(rng.integers(2, 8))
-    poles = rng.normal(size=(count, 3)) * 10.0 ** rng.uniform(-3, 3)
-    if seed % 2:
-        poles[:, 2] = 0.0
-    weights = list(rng.uniform(0.5, 2, count)) if seed % 3 == 0 else [1.0] * count
-    inner = count - degree + 1
-    knots = [0.0, *np.sort(rng.uniform(0.1, 0.9, inner - 2)), 1.0]
-    curve = Part.BSplineCurve()
-    curve.buildFromPolesMultsKnots([V(*p) for p in poles], [degree + 1, *[1] * (inner - 2),
-                                                           degree + 1], knots, False, degree,
-                                   weights)
+    curve, knots, poles = random_bspline(rng, degree, planar=seed % 2, rational=seed % 3 == 0)
     cuts = sorted({*rng.uniform(0.05, 0.95, 3).round(6), float(knots[1])})
     order = rng.permutation(len(cuts) + 1)
     scale = float(np.abs(poles).max())

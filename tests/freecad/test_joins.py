@@ -10,6 +10,7 @@ import pytest
 
 import freecad_aesthetic as fa
 from freecad_aesthetic.core.joins import CONTINUITIES
+from random_curves import random_bspline
 
 V = FreeCAD.Vector
 Z = V(0, 0, 1)
@@ -195,17 +196,7 @@ def test_random_splines_cut_anywhere_join_as_their_continuity_says(seed):
     absolute length (0.001 mm by default): at these scales it is set to 1e-7 of the size."""
     rng = np.random.default_rng(seed)
     degree = int(rng.integers(2, 6))
-    count = degree + 1 + int(rng.integers(2, 8))
-    poles = rng.normal(size=(count, 3)) * 10.0 ** rng.uniform(-3, 3)
-    if seed % 2:
-        poles[:, 2] = 0.0
-    weights = list(rng.uniform(0.5, 2, count)) if seed % 3 == 0 else [1.0] * count
-    inner = count - degree + 1
-    knots = [0.0, *np.sort(rng.uniform(0.1, 0.9, inner - 2)), 1.0]
-    curve = Part.BSplineCurve()
-    curve.buildFromPolesMultsKnots([V(*p) for p in poles], [degree + 1, *[1] * (inner - 2),
-                                                           degree + 1], knots, False, degree,
-                                   weights)
+    curve, knots, poles = random_bspline(rng, degree, planar=seed % 2, rational=seed % 3 == 0)
     cuts = sorted({*rng.uniform(0.05, 0.95, 3).round(6), float(knots[1])})
     ends = [0.0, *cuts, 1.0]
     pieces = [Part.Edge(curve, a, b) for a, b in zip(ends[:-1], ends[1:])]
