@@ -427,10 +427,12 @@ def _unwrapped(parts, length):
     return [(part, shift - shifts[-1]) for part, shift in zip(parts, shifts)]
 
 
-def chain_reports(reports, ends, names, tolerances=None):
+def chain_reports(reports, ends, names, tolerances=None, lone_edges_alone=False):
     """A ChainReport for each chain of the edges (`core.joins.chains`; junctions and gaps
-    end chains), in the order `all_joins` lists their joins."""
+    end chains), in the order `all_joins` lists their joins; with `lone_edges_alone`, a chain
+    of one edge is given as that edge's own report (no ChainReport made for it)."""
     tolerances = tolerances_with(tolerances)
     found, _, _ = chains([e.points for e in ends], tolerances["position"])
     size = edges_size(ends)
-    return [ChainReport(reports, ends, names, chain, tolerances, size) for chain in found]
+    return [reports[chain.edges[0][0]] if lone_edges_alone and len(chain.edges) == 1
+            else ChainReport(reports, ends, names, chain, tolerances, size) for chain in found]

@@ -233,16 +233,15 @@ def chained(reports, placements, problems):
     from ..core.chain import chain_reports
     from ..fc.joins import edge_ends
     from . import preferences
+    if len(reports) < 2:
+        return list(reports)
     try:
         ends = [edge_ends(r, p) for r, p in zip(reports, placements)]
     except ValueError as error:
         problems.append(f"not chained: {error}")
         return list(reports)
-    if len(reports) < 2:
-        return list(reports)
-    found = chain_reports(reports, ends, [r.name for r in reports],
-                          preferences.join_tolerances())
-    return [chain if len(chain.names) > 1 else chain.reports[0] for chain in found]
+    return chain_reports(reports, ends, [r.name for r in reports],
+                         preferences.join_tolerances(), lone_edges_alone=True)
 
 
 def report_text(reports):
