@@ -33,6 +33,10 @@ The macro API::
     blend = fa.lac_inflection_pair(p0, t0, p1, t1, alpha=-1)  # G1 S-shaped: pieces meet at an inflection
     blend = fa.make_blend((obj1, "Edge1", "Last"), (obj2, "Edge1", "First"), continuity="G2")
                                     # parametric LACBlend document object (alpha=None: chosen)
+    fit = fa.fit_lac(edge_or_points, alpha=None)   # the nearest LAC: alpha, deviation, curve
+    fit.alpha, fit.alpha_error, fit.lam, fit.curve, fit.max_deviation, fit.rms_deviation
+    pieces = fa.fit_lac_pieces(edge)                # one fit per monotone piece, beside the LCG slope
+    obj = fa.make_lac_fit((obj, "Edge1"))           # parametric LACFit document object
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
 Every function checks its arguments first: a wrong kind is a TypeError, a bad value a
@@ -52,7 +56,8 @@ __version__ = "0.1.0"
 __all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "analyze_chain",
            "analyze_chains", "make_continuity_check", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
-           "make_lac_segment", "lac_blend", "lac_blend_feasible", "lac_inflection_pair", "make_blend", "InfeasibleHermite"]
+           "make_lac_segment", "lac_blend", "lac_blend_feasible", "lac_inflection_pair", "make_blend", "fit_lac", "fit_lac_pieces",
+           "make_lac_fit", "InfeasibleHermite"]
 
 
 def __getattr__(name):
@@ -273,3 +278,39 @@ def make_blend(start, end, continuity="G2", alpha=None, *, start_tangent=None,
     return make(start, end, continuity, alpha, start_tangent=start_tangent,
                 end_tangent=end_tangent, start_curvature=start_curvature,
                 end_curvature=end_curvature, tolerance=tolerance, document=document, name=name)
+
+
+def fit_lac(source, u_range=None, alpha=None, weights=None):
+    """The nearest log-aesthetic curve (least squares of the point-to-curve distances) to
+    `source`: a Part.Edge or Part curve (optionally over u_range = (u0, u1) of its own
+    parameters, e.g. a piece of fa.analyze; read as 401 points at equal arc-length steps), or
+    points in order (FreeCAD vectors, an (N, 2) or (N, 3) array: measured data, near-planar;
+    the plane is found).  alpha: None (fitted) or the slope to fit with; weights: one positive
+    weight per point (points only).  Returns an LACFit: .alpha (.alpha_error, its standard
+    error), .lam, .start_curvature, .end_curvature, .length, .turning, .start, .end, the
+    tangents there, .normal, .curve (a Part.BSplineCurve of the fitted LAC, built and verified
+    like lac_hermite's), .max_deviation, .rms_deviation, .distances, .points_used, summary().
+    ValueError (core.lac_fit.FitError) for fewer than 5 points, points on a line, points out
+    of order, 3-D points more than 1 % of their extent off a plane.  See
+    freecad_aesthetic.core.lac_fit."""
+    from .fc.fitting import fit_lac as fit
+    return fit(source, u_range, alpha, weights)
+
+
+def fit_lac_pieces(edge, alpha=None):
+    """fa.fit_lac of each monotone piece of fa.analyze(edge): a list of FitPiece (.u_range,
+    .trend, .lcg_slope and .lcg_r2 from the curvature, .fit an LACFit from the position, or
+    None with .error saying why that piece has none; .alpha)."""
+    from .fc.fitting import fit_lac_pieces as fit
+    return fit(edge, alpha)
+
+
+def make_lac_fit(source, u_range=None, alpha=None, document=None, name="LACFit"):
+    """A parametric LACFit document object, recomputed: fa.fit_lac of `source`, (object,
+    "EdgeN") for an edge (over u_range if given) or an object whose points are the data (a
+    Points feature, a wire's vertices in order); alpha None fits it.  Its Shape is the fitted
+    LAC; its results the fitted alpha, its standard error, lambda, the deviations and each
+    point's distance.  freecad_aesthetic.objects.lac_fit.replace_with_fit(obj) puts the LAC
+    in place of the source piece.  See freecad_aesthetic.objects.lac_fit."""
+    from .objects.lac_fit import make_lac_fit as make
+    return make(source, u_range, alpha, document, name)

@@ -72,30 +72,38 @@ def bspline_of(data, blend, tolerance=None):
     end_curvature: the largest relative difference between an arc's end curvature and the
     pieces' closed form.  InfeasibleHermite (reason 'precision') when an arc cannot be built
     within the tolerance or its end curvature misses END_CURVATURE_RTOL."""
-    splines, errors, worst_end = [], {}, 0.0
     arcs = arcs_of(data, blend)
+    knots, poles, errors, joints = arcs_bspline(blend.alpha, arcs, data.hermite.chord, tolerance)
+    first_piece_arcs = sum(arc.piece == 0 for arc in arcs)
+    return DEGREE, knots, poles, errors, joints[first_piece_arcs - 1]
+
+
+def arcs_bspline(alpha, arcs, chord, tolerance=None):
+    """(flat knots, world poles, errors, parameters of the joints) of one B-spline through
+    Arcs of LACs of slope alpha that meet end to end with equal tangents (bspline_of's
+    errors; position relative to `chord`)."""
+    splines, errors, worst_end = [], {}, 0.0
     for arc in arcs:
         with np.errstate(divide="ignore"):
             log_ratio = float(np.log(arc.radii[1] / arc.radii[0]))
-        segment = lac.segment_of_arc(blend.alpha, arc.start, arc.start_tangent, arc.end,
+        segment = lac.segment_of_arc(alpha, arc.start, arc.start_tangent, arc.end,
                                      arc.end_tangent, arc.turn, log_ratio)
         degree, knots, poles, arc_errors = lac_bspline.bspline_of(segment, tolerance)
         poles = _snapped_end_curvatures(knots, poles, arc.radii)
         worst_end = max(worst_end, _end_curvature_miss(knots, poles, arc.radii))
-        arc_errors["position"] *= segment.data.chord / data.hermite.chord
+        arc_errors["position"] *= segment.data.chord / chord
         for key, value in arc_errors.items():   # the largest (nan: a circular arc's alpha)
             errors[key] = float(np.nanmax([errors.get(key, math.nan), value])) \
                 if not math.isnan(value) or key not in errors else errors[key]
         splines.append((knots, poles))
     if not worst_end <= END_CURVATURE_RTOL:
         raise InfeasibleHermite(
-            f"the blend's B-spline misses the end curvatures by {worst_end:.2g} (relative, > "
-            f"{END_CURVATURE_RTOL:g}): the pieces are too extreme for double precision; "
+            f"the B-spline misses the LAC's end curvatures by {worst_end:.2g} (relative, > "
+            f"{END_CURVATURE_RTOL:g}): the curve is too extreme for double precision; "
             "choose another alpha", "precision")
     errors["end_curvature"] = worst_end
     knots, poles, joints = _joined(splines)
-    first_piece_arcs = sum(arc.piece == 0 for arc in arcs)
-    return DEGREE, knots, poles, errors, joints[first_piece_arcs - 1]
+    return knots, poles, errors, joints
 
 
 def _end_curvatures(knots, poles):
