@@ -39,8 +39,9 @@ class LACFit:
     the fitted arc's ends (the feet of the first and the last point) and unit tangents there;
     curve: a non-rational Part.BSplineCurve of the fitted LAC from start to end (degree 7,
     within lac_bspline's default tolerances of it: errors); distances: each point's distance
-    to the fitted LAC (3-D: the part off the plane included), max_deviation, rms_deviation;
-    points_used; points (n, 3); fit: the core result (core.lac_fit.Fit)."""
+    to the fitted LAC (3-D: the part off the plane included), feet (n, 3): each point's
+    closest point on it, max_deviation, rms_deviation; points_used; points (n, 3); fit: the
+    core result (core.lac_fit.Fit)."""
 
     def __init__(self, result, points):
         self.fit = result
@@ -57,6 +58,7 @@ class LACFit:
         self.start, self.end = _vector(ends[0]), _vector(ends[1])
         self.start_tangent, self.end_tangent = _vector(tangents[0]), _vector(tangents[1])
         self.distances = result.distances
+        self.feet = result.to_world(shape.point(result.feet))
         self.max_deviation, self.rms_deviation = result.max_deviation, result.rms_deviation
         self.points, self.points_used = points, len(points)
         try:

@@ -15,9 +15,10 @@ each point's distance (Distances, for the deviation comb).  A broken source or d
 fits empties the Shape, sets Feasible False and Status to the reason and warns once.
 
 replace_with_fit(fit) puts an LAC in place of the source piece, as one undo step: the G1
-Hermite LAC of the fitted alpha between the source piece's own ends and end tangents (so the
-neighbours' joins stay as they were), spliced into the rest of the source edge; where no such
-segment exists the fitted curve itself, and the result says that G1 was not kept.  The new
+Hermite LAC between the source piece's own ends and end tangents (so the neighbours' joins
+stay as they were) whose alpha, near the fitted one, brings it nearest to the source,
+spliced into the rest of the source edge; where no such segment exists the fitted curve
+itself, and the result says that G1 was not kept.  The new
 edge is a new Part::Feature; the source is hidden, not changed.  Headless: nothing here imports
 the GUI.
 """
@@ -31,8 +32,12 @@ from .. import arguments
 from ..fc.adapter import container_placement
 from ..fc.fitting import fit_lac
 from ..fc.segments import lac_hermite
+from .lac_segment import admissible_alpha
 from .base import FeatureProxy, transaction
 from .tcubic_segment import SOURCE_ERRORS, add_segment, linked_edge
+
+ALPHA_SEARCH = 2.0      # how far from the fitted alpha a G1 replacement looks
+DENSE_SAMPLES = 2000    # points of a candidate replacement its distances are read from
 
 SETTINGS = (
     ("App::PropertyLinkSubGlobal", "Source", "Fit",
@@ -58,7 +63,9 @@ RESULTS = (
     ("App::PropertyLength", "RmsDeviation", "Result", "RMS distance of the points from it"),
     ("App::PropertyInteger", "PointsUsed", "Result", "Number of points fitted"),
     ("App::PropertyFloatList", "Distances", "Result", "Each point's distance from the fit"),
-    ("App::PropertyVectorList", "DataPoints", "Result", "The points fitted (the comb's roots)"),
+    ("App::PropertyVectorList", "DataPoints", "Result", "The points fitted"),
+    ("App::PropertyVectorList", "Feet", "Result",
+     "Each point's closest point on the fitted LAC (the deviation comb's roots)"),
 )
 
 
@@ -80,6 +87,11 @@ def source_data(obj):
         raise ValueError(f"{linked.Label} has neither points nor edges to fit")
     vertices = Part.Wire(Part.__sortEdges__(shape.Edges)).OrderedVertexes
     return [to_obj.multVec(v.Point) for v in vertices], None
+
+
+def _length(value):
+    """A length as the user's unit schema shows it."""
+    return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString
 
 
 class LACFit(FeatureProxy):
@@ -113,12 +125,13 @@ class LACFit(FeatureProxy):
         obj.PointsUsed = result.points_used
         obj.Distances = [float(d) for d in result.distances]
         obj.DataPoints = [FreeCAD.Vector(*p) for p in result.points]
+        obj.Feet = [FreeCAD.Vector(*p) for p in result.feet]
         obj.Feasible = True
         self.problem_solved()
         alpha = (f"alpha = {result.alpha:.4f} +- {result.alpha_error:.2g}" if obj.AutoAlpha
                  else f"alpha = {result.alpha:.4g} (given)")
-        obj.Status = (f"{alpha}, deviation max {result.max_deviation:.4g}, rms "
-                      f"{result.rms_deviation:.4g} over {result.points_used} points")
+        obj.Status = (f"{alpha}, deviation max {_length(result.max_deviation)}, rms "
+                      f"{_length(result.rms_deviation)} over {result.points_used} points")
         obj.Shape = result.curve.toShape()
 
     def has_problem(self, obj):
@@ -132,7 +145,7 @@ class LACFit(FeatureProxy):
         obj.AlphaStdError = obj.Lambda = math.nan
         obj.MaxDeviation = obj.RmsDeviation = 0.0
         obj.PointsUsed = 0
-        obj.Distances, obj.DataPoints = [], []
+        obj.Distances, obj.DataPoints, obj.Feet = [], [], []
         self.report_problem(obj, "LAC fit", problem)
 
 
@@ -191,22 +204,22 @@ def replacing_edges(fit_obj):
             "the fitted LAC added (the source is points, it has no neighbours to keep)")
     edge = source if isinstance(source, Part.Edge) else Part.Edge(source)
     first, last = u_range or edge.ParameterRange
-    p0, p1 = edge.valueAt(first), edge.valueAt(last)
-    t0, t1 = edge.tangentAt(first), edge.tangentAt(last)
+    ends = (edge.valueAt(first), edge.tangentAt(first), edge.valueAt(last), edge.tangentAt(last))
     try:
-        lac_edge = lac_hermite(p0, t0, p1, t1, result.alpha).curve.toShape()
-        g1_kept = True
-        message = (f"the LAC of alpha = {result.alpha:.4g} between the piece's ends and "
-                   "tangents: G1 kept")
+        alpha, segment = g1_lac(ends, result.points, result.alpha)
+        lac_edge, g1_kept = segment.curve.toShape(), True
+        message = (f"the LAC of alpha = {alpha:.4g} nearest to the source between the piece's "
+                   "ends and end tangents: G1 kept")
     except ValueError as error:     # InfeasibleHermite, bad data
         lac_edge, g1_kept = result.curve.toShape(), False
-        message = (f"G1 not kept: no LAC of alpha = {result.alpha:.4g} meets the piece's end "
-                   f"tangents ({error}); the fitted curve itself, its ends off by up to "
+        message = (f"G1 not kept: no LAC meets the piece's end tangents ({error}); the fitted "
+                   f"curve itself, its ends off by up to "
                    f"{max(result.distances[0], result.distances[-1]):.3g}")
     deviation = max(lac_edge.distToShape(Part.Vertex(FreeCAD.Vector(*p)))[0]
                     for p in result.points[::max(1, len(result.points) // 100)])
     if g1_kept:
-        message += f", deviation from the source {deviation:.3g}"
+        message += f", deviation from the source {deviation:.3g} (the free fit's "\
+                   f"{result.max_deviation:.3g})"
     edges = []
     if first > edge.FirstParameter:
         edges.append(edge.Curve.toShape(edge.FirstParameter, first))
@@ -214,6 +227,35 @@ def replacing_edges(fit_obj):
     if last < edge.LastParameter:
         edges.append(edge.Curve.toShape(last, edge.LastParameter))
     return edges, g1_kept, deviation, message
+
+
+def g1_lac(ends, points, alpha):
+    """(alpha, fa.lac_hermite segment) of the G1 LAC between ends = (p0, t0, p1, t1) nearest
+    to the points (RMS of their distances to a dense sample of it), alpha searched within
+    ALPHA_SEARCH of the fit's and inside the interval where a segment exists.  ValueError
+    (InfeasibleHermite) where none does."""
+    from scipy.optimize import minimize_scalar
+    from scipy.spatial import cKDTree
+    span = admissible_alpha(*(tuple(v) for v in ends))
+    if span is None:
+        return alpha, lac_hermite(*ends, alpha)      # raises, saying why
+    lo, hi = max(span[0], alpha - ALPHA_SEARCH), min(span[1], alpha + ALPHA_SEARCH)
+    if not lo < hi:
+        lo = hi = min(max(alpha, span[0]), span[1])
+
+    def rms(a):
+        try:
+            curve = lac_hermite(*ends, a).curve
+        except ValueError:
+            return math.inf
+        dense = np.array([tuple(p) for p in curve.discretize(Number=DENSE_SAMPLES)])
+        return float(np.sqrt(np.mean(cKDTree(dense).query(points)[0] ** 2)))
+    if hi > lo:
+        alpha = float(minimize_scalar(rms, bounds=(lo, hi), method="bounded",
+                                      options={"xatol": 1e-4}).x)
+    else:
+        alpha = lo
+    return alpha, lac_hermite(*ends, alpha)
 
 
 def replace_with_fit(fit_obj, name="LACReplacement"):
