@@ -78,10 +78,11 @@ def bspline_of(data, blend, tolerance=None):
     return DEGREE, knots, poles, errors, joints[first_piece_arcs - 1]
 
 
-def arcs_bspline(alpha, arcs, chord, tolerance=None):
+def arcs_bspline(alpha, arcs, chord, tolerance=None, end_curvature_rtol=END_CURVATURE_RTOL):
     """(flat knots, world poles, errors, parameters of the joints) of one B-spline through
     Arcs of LACs of slope alpha that meet end to end with equal tangents (bspline_of's
-    errors; position relative to `chord`)."""
+    errors; position relative to `chord`; the arcs' end curvatures within
+    end_curvature_rtol)."""
     splines, errors, worst_end = [], {}, 0.0
     for arc in arcs:
         with np.errstate(divide="ignore"):
@@ -96,10 +97,10 @@ def arcs_bspline(alpha, arcs, chord, tolerance=None):
             errors[key] = float(np.nanmax([errors.get(key, math.nan), value])) \
                 if not math.isnan(value) or key not in errors else errors[key]
         splines.append((knots, poles))
-    if not worst_end <= END_CURVATURE_RTOL:
+    if not worst_end <= end_curvature_rtol:
         raise InfeasibleHermite(
             f"the B-spline misses the LAC's end curvatures by {worst_end:.2g} (relative, > "
-            f"{END_CURVATURE_RTOL:g}): the curve is too extreme for double precision; "
+            f"{end_curvature_rtol:g}): the curve is too extreme for double precision; "
             "choose another alpha", "precision")
     errors["end_curvature"] = worst_end
     knots, poles, joints = _joined(splines)

@@ -43,7 +43,11 @@ ALPHA_BOUND = 10.0          # |alpha| the fit searches
 LOG_RATIO_BOUND = 12.0      # |ell|: a curvature ratio of 1.6e5 (a piece that runs to an inflection,
                             # straight at its end to 6e-6 of its start curvature; beyond it the
                             # B-spline's curvature tolerance fails in double precision)
-SINGULAR_BOUND = 30.0       # -alpha ell: how near the end may come to the inflection / zero radius
+SINGULAR_BOUND = 30.0       # |alpha ell|: rho^alpha spans at most e^30 along the arc, the
+                            # low end near the inflection (alpha < 0) or zero radius (alpha > 0)
+                            # (1 + alpha c = e^(alpha ell) rounds to 0 beyond 37)
+ARC_SINGULAR_STEP = 5.0     # |alpha ell| of one arc of the B-spline (lac_bspline meets its
+                            # tolerances up to about this near an inflection or zero radius)
 PANEL_MEASURE = 0.5         # |theta| + |log rho| per panel
 MAX_PANELS = 400
 PLANE_TOLERANCE = 1e-2      # largest distance of 3-D points from their plane, of their extent
@@ -303,8 +307,9 @@ def nearest_feet(shape, z, samples=257):
 class _Problem:
     """least_squares' fun and jac over x = [alpha?, ell, turn, x0, y0, phi0, log L]."""
 
-    def __init__(self, z, weights, alpha=None):
+    def __init__(self, z, weights, alpha=None, singular_bound=SINGULAR_BOUND):
         self.z, self.root_w, self.alpha = z, np.sqrt(weights), alpha
+        self.singular_bound = singular_bound
         self.feet, self.best_cost = None, math.inf
         self._cache = {}
 
@@ -314,8 +319,8 @@ class _Problem:
         # the bounds the search keeps to (beyond them the model would overflow)
         alpha = min(max(float(alpha), -ALPHA_BOUND), ALPHA_BOUND)
         ell = min(max(float(ell), -LOG_RATIO_BOUND), LOG_RATIO_BOUND)
-        if alpha * ell < -SINGULAR_BOUND:   # 1 + alpha c = e^(alpha ell) would round to 0
-            ell = -SINGULAR_BOUND / alpha
+        if abs(alpha * ell) > self.singular_bound:   # how near the inflection / zero radius
+            ell = math.copysign(self.singular_bound / abs(alpha), ell)
         return Shape(alpha, ell, float(turn), complex(x0, y0), float(phi0),
                      float(math.exp(log_length)))
 
@@ -372,10 +377,11 @@ def _solve(problem, x0, max_nfev, tolerance=1e-13, feet=None):
     return result, problem.feet.copy()
 
 
-def fit(points, alpha=None, weights=None, where="fit_lac"):
+def fit(points, alpha=None, weights=None, where="fit_lac", singular_bound=SINGULAR_BOUND):
     """The nearest LAC to (n, 2) or (n, 3) points in order (module docstring): a Fit.  alpha:
     None (fitted) or the slope to fit with; weights: None or n positive weights of the
-    squared distances.  FitError (a ValueError) for points no LAC can be fitted to."""
+    squared distances; singular_bound: how near (-alpha ell) the arc may come to an
+    inflection or zero radius.  FitError (a ValueError) for points no LAC can be fitted to."""
     origin, e1, e2, normal, flat, height = plane_of(points)
     n = len(flat)
     weights = np.ones(n) if weights is None else np.asarray(weights, dtype=float)
@@ -391,19 +397,19 @@ def fit(points, alpha=None, weights=None, where="fit_lac"):
     if alpha is not None:
         # starts with the radius growing, constant and falling: with alpha fixed the fit
         # has several minima for data that is no LAC of that alpha
-        trials = [_solve(_Problem(z[few], weights[few], float(alpha)), _start(z[few], ell), 20,
+        trials = [_solve(_Problem(z[few], weights[few], float(alpha), singular_bound), _start(z[few], ell), 20,
                          1e-6)[0] for ell in LOG_RATIO_STARTS]
-        problem = _Problem(z, weights, float(alpha))
+        problem = _Problem(z, weights, float(alpha), singular_bound)
         best, feet = _solve(problem, min(trials, key=lambda r: r.cost).x, 200)
     else:
         # the start: the profile over ALPHA_STARTS and a free fit on a subsample (cheap),
         # then the fit to all the points from there
-        trials = [(a, _solve(_Problem(z[few], weights[few], a), _start(z[few]), PROFILE_EVALUATIONS,
+        trials = [(a, _solve(_Problem(z[few], weights[few], a, singular_bound), _start(z[few]), PROFILE_EVALUATIONS,
                           1e-6)[0])
                   for a in ALPHA_STARTS]
         a, result = min(trials, key=lambda r: r[1].cost)
-        rough, _ = _solve(_Problem(z[few], weights[few]), np.concatenate([[a], result.x]), 100)
-        problem = _Problem(z, weights)
+        rough, _ = _solve(_Problem(z[few], weights[few], None, singular_bound), np.concatenate([[a], result.x]), 100)
+        problem = _Problem(z, weights, None, singular_bound)
         best, feet = _solve(problem, rough.x, 100)
     shape = problem.shape(best.x)
     feet, c = feet_of(shape, z, feet, converged=0.0)
@@ -451,22 +457,47 @@ def bspline_of(result, tolerance=None):
     lac_bspline and joined C1 (blend_bspline.arcs_bspline; errors as its, position
     relative to the chord).  InfeasibleHermite ('precision') where no B-spline meets the
     tolerance."""
-    from . import blend_bspline
+    from . import blend_bspline, lac_bspline
     shape = result.shape
-    count = max(1, math.ceil(abs(shape.turn) / blend_bspline.MAX_ARC_TURN))
-    t = _at_turnings(shape, np.linspace(0.0, shape.turn, count + 1))
+    t = _arc_cuts(shape, blend_bspline.MAX_ARC_TURN)
+    theta = angle_and_log_radius(shape.alpha, shape.log_ratio, shape.turn, t)[0]
     points = result.to_world(shape.point(t))
-    tangents = result.world_direction(shape.tangent_angle(t))
+    tangents = result.world_direction(shape.angle + theta)
     radii = 1 / np.abs(shape.curvature(t))
     arcs = [blend_bspline.Arc(points[i], tangents[i], points[i + 1], tangents[i + 1],
-                              abs(shape.turn) / count, (radii[i], radii[i + 1]), 0)
-            for i in range(count)]
+                              abs(theta[i + 1] - theta[i]), (radii[i], radii[i + 1]), 0)
+            for i in range(len(t) - 1)]
     chord = float(np.linalg.norm(points[-1] - points[0]))
-    knots, poles, errors, _ = blend_bspline.arcs_bspline(shape.alpha, arcs, chord, tolerance)
+    # (inside one LAC the arcs' end curvatures need the curvature tolerance, not the
+    # blend's G2 to rounding)
+    curvature = dict(lac_bspline.DEFAULT_TOLERANCE, **(tolerance or {}))["curvature"]
+    knots, poles, errors, _ = blend_bspline.arcs_bspline(shape.alpha, arcs, chord, tolerance,
+                                                         curvature)
     return blend_bspline.DEGREE, knots, poles, errors
 
 
+def _arc_cuts(shape, max_turn):
+    """t of the arcs' ends: at most max_turn of turning each, and at most ARC_SINGULAR_STEP
+    of |alpha log rho| each, counted from the end where rho^alpha is small (near the
+    inflection or zero radius): there rho^alpha = rho0^alpha (1 + alpha c t) steps
+    geometrically (t closed form)."""
+    count = max(1, math.ceil(abs(shape.turn) / max_turn))
+    cuts = [_at_turnings(shape, np.linspace(0.0, shape.turn, count + 1))]
+    product = shape.alpha * shape.log_ratio
+    if abs(product) > ARC_SINGULAR_STEP:
+        c = shape.log_ratio * _er_scalar(product)
+        steps = np.arange(1, math.ceil(abs(product) / ARC_SINGULAR_STEP))
+        levels = (product + ARC_SINGULAR_STEP * steps if product > 0
+                  else -ARC_SINGULAR_STEP * steps)   # alpha g at the cuts
+        cuts.append(np.expm1(levels) / (shape.alpha * c))
+    t = np.unique(np.clip(np.concatenate(cuts), 0.0, 1.0))
+    t = t[np.r_[True, np.diff(t) > 1e-9]]   # (a turning cut on a level one)
+    t[-1] = 1.0
+    return t
+
+
 def _at_turnings(shape, turnings):
+
     """The t where the tangent has turned by `turnings` from the start (theta is monotone):
     interpolated on the panel edges, then Newton on theta' = kappa L."""
     edges = shape.edges

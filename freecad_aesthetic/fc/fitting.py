@@ -44,6 +44,7 @@ class LACFit:
     core result (core.lac_fit.Fit)."""
 
     def __init__(self, result, points):
+        """result: a core Fit whose B-spline builds (see `fit_lac`)."""
         self.fit = result
         shape = result.shape
         self.alpha, self.alpha_error, self.alpha_fixed = (
@@ -61,13 +62,7 @@ class LACFit:
         self.feet = result.to_world(shape.point(result.feet))
         self.max_deviation, self.rms_deviation = result.max_deviation, result.rms_deviation
         self.points, self.points_used = points, len(points)
-        try:
-            degree, knots, poles, self.errors = lac_fit.bspline_of(result, CURVE_TOLERANCE)
-        except InfeasibleHermite as error:
-            raise InfeasibleHermite(
-                f"fit_lac: the fitted LAC (alpha = {self.alpha:.4g}, curvature ratio "
-                f"e^{abs(shape.log_ratio):.3g}) cannot be built as a B-spline: {error}",
-                error.reason) from None
+        degree, knots, poles, self.errors = lac_fit.bspline_of(result, CURVE_TOLERANCE)
         self.curve = part_bspline(degree, knots, poles)
 
     def summary(self):
@@ -132,7 +127,24 @@ def fit_lac(source, u_range=None, alpha=None, weights=None):
             raise ValueError(f"{where}: weights apply to points; an edge is sampled evenly "
                              "in arc length")
         weights = arguments.array(where, "weights", weights, "None or one positive number per point")
-    return LACFit(lac_fit.fit(points, alpha=alpha, weights=weights, where=where), points)
+    result = lac_fit.fit(points, alpha=alpha, weights=weights, where=where)
+    try:
+        return LACFit(result, points)
+    except InfeasibleHermite as error:
+        first = error
+    # An arc that runs nearly to its inflection (or to zero radius) of an alpha whose
+    # curvature is no polynomial there: fitted again, kept further from it.
+    if abs(result.alpha * result.shape.log_ratio) > lac_fit.ARC_SINGULAR_STEP:
+        result = lac_fit.fit(points, alpha=alpha, weights=weights, where=where,
+                             singular_bound=lac_fit.ARC_SINGULAR_STEP)
+        try:
+            return LACFit(result, points)
+        except InfeasibleHermite:
+            pass
+    raise InfeasibleHermite(
+        f"{where}: the fitted LAC (alpha = {result.alpha:.4g}, curvature ratio "
+        f"e^{abs(result.shape.log_ratio):.3g}) cannot be built as a B-spline: {first}",
+        first.reason) from None
 
 
 class FitPiece:

@@ -132,10 +132,13 @@ def read_at_arc_length(item, s):
 def show(found):
     """A Reading in the status bar, marked in the 3D view and the plots."""
     from ..fc.units import user_length_unit
-    from .panel import find_panel
     unit = user_length_unit(found.length)
     FreeCADGui.getMainWindow().statusBar().showMessage(found.text(unit), STATUS_MS)
     _mark_in_view(found.point, found.lines(unit))
+    try:
+        from .panel import find_panel
+    except ImportError:      # no matplotlib: no plots panel to mark
+        return
     panel = find_panel()
     if panel is not None:
         panel.mark(found)

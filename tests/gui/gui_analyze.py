@@ -183,8 +183,9 @@ def run():
             if name.startswith("Aesthetic_")}
     check("the main commands have Y shortcuts", all(ours.get(name, "").startswith("Y, ") for
           name in (ANALYZE, CLEAR, "Aesthetic_CurvatureComb", "Aesthetic_TCubicSegment",
-                   "Aesthetic_LACSegment", "Aesthetic_CheckContinuity", "Aesthetic_Blend"))
-          and len(set(ours.values()) - {""}) == 7, ours)
+                   "Aesthetic_LACSegment", "Aesthetic_CheckContinuity", "Aesthetic_Blend",
+                   "Aesthetic_FitLAC"))
+          and len(set(ours.values()) - {""}) == 8, ours)
     for workbench in ("PartWorkbench", "PartDesignWorkbench", "SketcherWorkbench",
                       "DraftWorkbench"):
         FreeCADGui.activateWorkbench(workbench)    # their commands get registered

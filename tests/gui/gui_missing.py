@@ -38,7 +38,7 @@ for _name in [m for m in sys.modules if m.split(".")[0] in (BLOCKED, "freecad_ae
     del sys.modules[_name]
 COMMANDS = ("Aesthetic_AnalyzeCurvature", "Aesthetic_ClearAnalysis", "Aesthetic_CurvatureComb",
             "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps", "Aesthetic_LACSegment",
-            "Aesthetic_Blend")
+            "Aesthetic_Blend", "Aesthetic_FitLAC")
 
 
 def said(before, package):
@@ -95,6 +95,21 @@ def run():
             FreeCADGui.Control.closeDialog()
     else:
         check("comb: none made, one line about scipy", not combs and said(before, "scipy"),
+              report_text()[len(before):][-600:])
+
+    select(document, wavy, "Edge1")
+    before = report_text()
+    FreeCADGui.runCommand("Aesthetic_FitLAC")
+    settle(0.5)
+    fits = [o for o in document.Objects if o.Name.startswith("LACFit")]
+    if BLOCKED == "matplotlib":
+        check("fit: made and valid without matplotlib, its panel open", len(fits) == 1
+              and fits[0].isValid() and fits[0].Feasible and FreeCADGui.Control.activeDialog(),
+              [(o.Name, o.Status) for o in fits])
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+    else:
+        check("fit: none made, one line about scipy", not fits and said(before, "scipy"),
               report_text()[len(before):][-600:])
 
     before = report_text()

@@ -108,6 +108,14 @@ def run():
     task_button(QtGui.QDialogButtonBox.Ok).click()
     settle()
 
+    from freecad_aesthetic.gui.fit_commands import create_fit
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(document.Name, wavy.Name, "Edge1")
+    panel = create_fit()
+    check_panel("fit", panel.form)
+    task_button(QtGui.QDialogButtonBox.Ok).click()
+    settle()
+
     for name, command in (("tcubic", "Aesthetic_TCubicSegment"), ("lac", "Aesthetic_LACSegment"),
                           ("blend", "Aesthetic_Blend")):
         pick_facing_ends(document, into, out)
