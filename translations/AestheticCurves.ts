@@ -208,8 +208,54 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="102"/>
+        <source>Automatic α (fitted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="103"/>
+        <source>Fit α too; otherwise the fit keeps the α set below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="108"/>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="83"/>
         <source>α (LCG slope)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="113"/>
+        <source>Replace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="114"/>
+        <source>Put the LAC in place of the source piece (between its ends, with its end tangents: G1 with its neighbours where that is possible) and close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="155"/>
+        <source>&lt;b&gt;Fitted.&lt;/b&gt; </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="156"/>
+        <source>&lt;b&gt;No fit:&lt;/b&gt; </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="157"/>
+        <source>Deviation: max {}, RMS {} over {} points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="174"/>
+        <source>Fit LAC: nothing replaced: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="177"/>
+        <source>Fit LAC: {} replaced by {}: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -291,6 +337,7 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/commands.py" line="93"/>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="72"/>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="116"/>
         <source>{}: {}</source>
         <translation type="unfinished"></translation>
@@ -579,6 +626,42 @@
         <source>Curvature with the neighbours</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="28"/>
+        <source>pick one edge (or one points object, or a wire of measured points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="35"/>
+        <source>{} is not an edge: pick an edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="42"/>
+        <source>the points of {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="66"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="99"/>
+        <source>Fit LAC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="81"/>
+        <source>{}: nothing was fitted (see the Report view)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="86"/>
+        <source>Source: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="112"/>
+        <source>LAC fit</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Aesthetic_AnalyzeCurvature</name>
@@ -646,6 +729,19 @@
     </message>
 </context>
 <context>
+    <name>Aesthetic_FitLAC</name>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="48"/>
+        <source>Fit LAC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="49"/>
+        <source>The nearest log-aesthetic curve to the selected edge (or to measured points: a Points object, a wire&apos;s vertices): its slope alpha, how far the source is from it (a deviation comb), and Replace to put it in place of the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Aesthetic_LACSegment</name>
     <message>
         <location filename="../freecad_aesthetic/gui/lac_commands.py" line="20"/>
@@ -687,12 +783,12 @@
 <context>
     <name>Workbench</name>
     <message>
-        <location filename="../InitGui.py" line="30"/>
+        <location filename="../InitGui.py" line="32"/>
         <source>Aesthetic analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../InitGui.py" line="31"/>
+        <location filename="../InitGui.py" line="33"/>
         <source>&amp;Aesthetic</source>
         <translation type="unfinished"></translation>
     </message>
