@@ -94,8 +94,8 @@ def arcs_bspline(alpha, arcs, chord, tolerance=None, end_curvature_rtol=END_CURV
         worst_end = max(worst_end, _end_curvature_miss(knots, poles, arc.radii))
         arc_errors["position"] *= segment.data.chord / chord
         for key, value in arc_errors.items():   # the largest (nan: a circular arc's alpha)
-            errors[key] = float(np.nanmax([errors.get(key, math.nan), value])) \
-                if not math.isnan(value) or key not in errors else errors[key]
+            known = [v for v in (errors.get(key, math.nan), value) if not math.isnan(v)]
+            errors[key] = max(known) if known else math.nan
         splines.append((knots, poles))
     if not worst_end <= end_curvature_rtol:
         raise InfeasibleHermite(

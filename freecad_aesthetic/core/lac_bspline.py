@@ -47,7 +47,8 @@ MARGIN = 0.8              # refine to this share of the tolerance: samples can m
 def bspline_of(segment, tolerance=None):
     """(degree, flat knots, poles (n, 3) in world coordinates, achieved errors) for an LACSegment,
     from P0 to P1, in arc length or tangent angle (whichever needs fewer poles).
-    tolerance: a dict overriding DEFAULT_TOLERANCE's entries.  errors: {position (relative to
+    tolerance: a dict overriding DEFAULT_TOLERANCE's entries (and "tangent", the end tangents'
+    END_TANGENT_TOLERANCE, for a curve whose ends are no G1 data).  errors: {position (relative to
     the chord), curvature (relative), alpha (absolute; nan for the circular arc, where alpha is
     undefined; not required below a log curvature ratio of tolerance curvature / alpha, where
     rounding swamps it and the curvature tolerance leaves it open), tangent (largest end
@@ -72,6 +73,7 @@ def bspline_of(segment, tolerance=None):
             "spans do not follow to the tolerance; inflections are built for alpha = -1 (the "
             "clothoid) and alpha = -1/2, -1/3, ..., where that power is whole", "precision")
     tolerance = dict(DEFAULT_TOLERANCE, **(tolerance or {}))
+    end_tangent = tolerance.pop("tangent", END_TANGENT_TOLERANCE)
     wanted = {k: MARGIN * v for k, v in tolerance.items()}
     normalised = dataclasses.replace(segment, data=_normalised(segment.data))
     # A construction in each parameter at the fewest spans tried (the second only if the
@@ -109,7 +111,7 @@ def bspline_of(segment, tolerance=None):
     waived = {"alpha"} if segment.log_ratio <= tolerance["curvature"] / tolerance["alpha"] else set()
     misses = [f"{k} error {errors[k]:.2g} > {tolerance[k]:.2g}" for k in tolerance
               if not errors[k] <= tolerance[k] and k not in waived]
-    if not errors["tangent"] <= END_TANGENT_TOLERANCE:
+    if not errors["tangent"] <= end_tangent:
         misses.append(f"end tangent off by {errors['tangent']:.2g} rad")
     # Within the curvature tolerance of a circular arc the trend is not asked (a curvature
     # ratio of 1 + 1e-13 from nearly symmetric data is below what double precision shows).

@@ -48,6 +48,7 @@ SINGULAR_BOUND = 30.0       # |alpha ell|: rho^alpha spans at most e^30 along th
                             # (1 + alpha c = e^(alpha ell) rounds to 0 beyond 37)
 ARC_SINGULAR_STEP = 5.0     # |alpha ell| of one arc of the B-spline (lac_bspline meets its
                             # tolerances up to about this near an inflection or zero radius)
+CIRCULAR_LOG_RATIO = 1e-9   # |log(rho_end / rho_start)| below which the fit is a circular arc
 PANEL_MEASURE = 0.5         # |theta| + |log rho| per panel
 MAX_PANELS = 400
 PLANE_TOLERANCE = 1e-2      # largest distance of 3-D points from their plane, of their extent
@@ -193,8 +194,15 @@ class Fit:
     alpha_error: float      # standard error of alpha from the residuals (0 when fixed)
 
     @property
+    def circular(self):
+        """A circular arc (its curvature ratio 1 within CIRCULAR_LOG_RATIO): every alpha
+        gives it, so a fitted alpha is undetermined."""
+        return self.shape.log_ratio == 0.0
+
+    @property
     def alpha(self):
-        return self.shape.alpha
+        """The LCG slope (nan for a circular arc fitted with alpha free)."""
+        return math.nan if self.circular and not self.alpha_fixed else self.shape.alpha
 
     @property
     def max_deviation(self):
@@ -412,6 +420,10 @@ def fit(points, alpha=None, weights=None, where="fit_lac", singular_bound=SINGUL
         problem = _Problem(z, weights, None, singular_bound)
         best, feet = _solve(problem, rough.x, 100)
     shape = problem.shape(best.x)
+    circular = abs(shape.log_ratio) < CIRCULAR_LOG_RATIO
+    if circular:
+        shape = Shape(shape.alpha if alpha is not None else 0.0, 0.0, shape.turn, shape.start,
+                      shape.angle, shape.length)
     feet, c = feet_of(shape, z, feet, converged=0.0)
     distances = np.abs(c - z) * abs(scale)
     _checked_feet(feet, distances / abs(scale), shape.length, where)
@@ -419,7 +431,8 @@ def fit(points, alpha=None, weights=None, where="fit_lac", singular_bound=SINGUL
                   z_world[0] + scale * shape.start, shape.angle + float(np.angle(scale)),
                   shape.length * abs(scale), shape.edges)
     return Fit(world, origin, e1, e2, normal, feet, np.hypot(distances, height),
-               alpha is not None, _alpha_error(best) if alpha is None else 0.0)
+               alpha is not None, 0.0 if alpha is not None else
+               math.inf if circular else _alpha_error(best))
 
 
 def _checked_feet(feet, distances, length, where):

@@ -20,8 +20,10 @@ from .segments import part_bspline
 EDGE_SAMPLES = 401
 # The fitted curve's B-spline: lac_bspline's defaults but a relative curvature error of 1e-4
 # (a fit that runs towards an inflection ends at 1e-5 of its start curvature, where 1e-5 of
-# that is beyond the rounding of the spans there; the position stays within 1e-6 x chord).
-CURVE_TOLERANCE = {"curvature": 1e-4}
+# that is beyond the rounding of the spans there; the position stays within 1e-6 x chord),
+# and end tangents within 1e-9 rad of the LAC's (its ends are no G1 data: a short, flat arc
+# far from the origin keeps fewer digits of its end poles' offsets).
+CURVE_TOLERANCE = {"curvature": 1e-4, "tangent": 1e-9}
 
 
 def _vector(v):
@@ -31,9 +33,9 @@ def _vector(v):
 class LACFit:
     """What fa.fit_lac returns.
 
-    alpha: the fitted LCG slope (or the one given: alpha_fixed); alpha_error: its standard
-    error from the residuals' scatter (0 when fixed; large where the data hardly determines
-    alpha, as on a nearly circular arc); lam: lac.py's lam of the arc read from its
+    alpha: the fitted LCG slope (or the one given: alpha_fixed; nan for a circular arc, which
+    every alpha gives); alpha_error: its standard error from the residuals' scatter (0 when
+    fixed; large where the data hardly determines alpha, as on a nearly circular arc); lam: lac.py's lam of the arc read from its
     higher-curvature end; start_curvature, end_curvature: signed about `normal` (the points'
     plane); length, turning (rad, signed about normal); start, start_tangent, end, end_tangent:
     the fitted arc's ends (the feet of the first and the last point) and unit tangents there;
@@ -68,6 +70,7 @@ class LACFit:
     def summary(self):
         """A few lines for a report or the console."""
         alpha = (f"alpha = {self.alpha:.4f} (given)" if self.alpha_fixed else
+                 "alpha undetermined (a circular arc)" if self.fit.circular else
                  f"alpha = {self.alpha:.4f} +- {self.alpha_error:.2g}")
         return "\n".join([
             f"Nearest log-aesthetic curve to {self.points_used} points: {alpha}, "

@@ -117,9 +117,9 @@ class LACFit(FeatureProxy):
         except ValueError as error:   # FitError, InfeasibleHermite
             return self._fail(obj, str(error))
         self.result = result
-        if obj.AutoAlpha:
+        if obj.AutoAlpha and not result.fit.circular:
             obj.Alpha = result.alpha
-        obj.AlphaStdError = result.alpha_error
+        obj.AlphaStdError = min(result.alpha_error, 1e300)   # (inf: a circular arc)
         obj.Lambda = result.lam
         obj.MaxDeviation, obj.RmsDeviation = result.max_deviation, result.rms_deviation
         obj.PointsUsed = result.points_used
@@ -128,8 +128,9 @@ class LACFit(FeatureProxy):
         obj.Feet = [FreeCAD.Vector(*p) for p in result.feet]
         obj.Feasible = True
         self.problem_solved()
-        alpha = (f"alpha = {result.alpha:.4f} +- {result.alpha_error:.2g}" if obj.AutoAlpha
-                 else f"alpha = {result.alpha:.4g} (given)")
+        alpha = (f"alpha = {result.alpha:.4g} (given)" if not obj.AutoAlpha else
+                 "a circular arc (alpha undetermined)" if result.fit.circular else
+                 f"alpha = {result.alpha:.4f} +- {result.alpha_error:.2g}")
         obj.Status = (f"{alpha}, deviation max {_length(result.max_deviation)}, rms "
                       f"{_length(result.rms_deviation)} over {result.points_used} points")
         obj.Shape = result.curve.toShape()
@@ -206,7 +207,8 @@ def replacing_edges(fit_obj):
     first, last = u_range or edge.ParameterRange
     ends = (edge.valueAt(first), edge.tangentAt(first), edge.valueAt(last), edge.tangentAt(last))
     try:
-        alpha, segment = g1_lac(ends, result.points, result.alpha)
+        alpha, segment = g1_lac(ends, result.points,
+                                0.0 if result.fit.circular else result.alpha)
         lac_edge, g1_kept = segment.curve.toShape(), True
         message = (f"the LAC of alpha = {alpha:.4g} nearest to the source between the piece's "
                    "ends and end tangents: G1 kept")

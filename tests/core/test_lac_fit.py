@@ -190,3 +190,14 @@ def test_bad_weights():
         lac_fit.fit(points, weights=np.ones(59))
     with pytest.raises(FitError, match="weights"):
         lac_fit.fit(points, weights=-np.ones(60))
+
+
+def test_circular_arc_has_no_alpha():
+    t = np.linspace(0.2, 1.9, 200)
+    points = np.column_stack([3 * np.cos(t), 3 * np.sin(t)])
+    fit = lac_fit.fit(points)
+    assert fit.circular and math.isnan(fit.alpha) and fit.alpha_error == math.inf
+    assert fit.max_deviation < 1e-12 and fit.shape.curvature(0.5) == pytest.approx(1 / 3)
+    degree, knots, poles, _ = lac_fit.bspline_of(fit)
+    assert np.max(bspline_distances(points, knots, poles, degree)) < 1e-6 * chord(points)
+    assert lac_fit.fit(points, alpha=1.5).alpha == 1.5
