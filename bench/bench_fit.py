@@ -78,7 +78,8 @@ def edges(folder, limit):
         try:
             if ext == "fcstd":
                 doc = FreeCAD.openDocument(path)
-                shapes = [o.Shape for o in doc.Objects if not getattr(o, "Shape", Part.Shape()).isNull()]
+                shapes = [o.Shape for o in doc.Objects
+                          if not getattr(o, "Shape", Part.Shape()).isNull()]
                 FreeCAD.closeDocument(doc.Name)
             elif ext in ("brep", "brp", "rle"):
                 shape = Part.Shape()
@@ -150,7 +151,8 @@ def audit(folder, limit):
         print(f"  max deviation / length of the fits: median {np.median(deviations):.2g}, 90% "
               f"{np.percentile(deviations, 90):.2g}; |fitted alpha - LCG slope| where alpha "
               f"is determined (standard error < 0.1, {len(gaps)} pieces): median "
-              f"{np.median(gaps):.2g}, 90% {np.percentile(gaps, 90):.2g}")
+              f"{np.median(gaps):.2g}, within 0.1 {np.mean(np.array(gaps) < 0.1):.0%}, "
+              f"within 0.5 {np.mean(np.array(gaps) < 0.5):.0%}")
 
 
 def main():

@@ -388,7 +388,7 @@ def _solve(problem, x0, max_nfev, tolerance=1e-13, feet=None):
 def fit(points, alpha=None, weights=None, where="fit_lac", singular_bound=SINGULAR_BOUND):
     """The nearest LAC to (n, 2) or (n, 3) points in order (module docstring): a Fit.  alpha:
     None (fitted) or the slope to fit with; weights: None or n positive weights of the
-    squared distances; singular_bound: how near (-alpha ell) the arc may come to an
+    squared distances; singular_bound: how near (|alpha ell|) the arc may come to an
     inflection or zero radius.  FitError (a ValueError) for points no LAC can be fitted to."""
     origin, e1, e2, normal, flat, height = plane_of(points)
     n = len(flat)
@@ -402,24 +402,27 @@ def fit(points, alpha=None, weights=None, where="fit_lac", singular_bound=SINGUL
     # the normalised frame: first point at 0, the farthest at 1
     scale = z_world[np.argmax(np.abs(z_world - z_world[0]))] - z_world[0]
     z = (z_world - z_world[0]) / scale
+
+    def problem(a, subset=slice(None)):
+        return _Problem(z[subset], weights[subset], a, singular_bound)
     if alpha is not None:
         # starts with the radius growing, constant and falling: with alpha fixed the fit
         # has several minima for data that is no LAC of that alpha
-        trials = [_solve(_Problem(z[few], weights[few], float(alpha), singular_bound), _start(z[few], ell), 20,
-                         1e-6)[0] for ell in LOG_RATIO_STARTS]
-        problem = _Problem(z, weights, float(alpha), singular_bound)
-        best, feet = _solve(problem, min(trials, key=lambda r: r.cost).x, 200)
+        trials = [_solve(problem(float(alpha), few), _start(z[few], ell), 20, 1e-6)[0]
+                  for ell in LOG_RATIO_STARTS]
+        x = min(trials, key=lambda r: r.cost).x
+        full = problem(float(alpha))
+        best, feet = _solve(full, x, 200)
     else:
         # the start: the profile over ALPHA_STARTS and a free fit on a subsample (cheap),
         # then the fit to all the points from there
-        trials = [(a, _solve(_Problem(z[few], weights[few], a, singular_bound), _start(z[few]), PROFILE_EVALUATIONS,
-                          1e-6)[0])
+        trials = [(a, _solve(problem(a, few), _start(z[few]), PROFILE_EVALUATIONS, 1e-6)[0])
                   for a in ALPHA_STARTS]
         a, result = min(trials, key=lambda r: r[1].cost)
-        rough, _ = _solve(_Problem(z[few], weights[few], None, singular_bound), np.concatenate([[a], result.x]), 100)
-        problem = _Problem(z, weights, None, singular_bound)
-        best, feet = _solve(problem, rough.x, 100)
-    shape = problem.shape(best.x)
+        rough, _ = _solve(problem(None, few), np.concatenate([[a], result.x]), 100)
+        full = problem(None)
+        best, feet = _solve(full, rough.x, 100)
+    shape = full.shape(best.x)
     circular = abs(shape.log_ratio) < CIRCULAR_LOG_RATIO
     if circular:
         shape = Shape(shape.alpha if alpha is not None else 0.0, 0.0, shape.turn, shape.start,

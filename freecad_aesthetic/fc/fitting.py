@@ -35,15 +35,15 @@ class LACFit:
 
     alpha: the fitted LCG slope (or the one given: alpha_fixed; nan for a circular arc, which
     every alpha gives); alpha_error: its standard error from the residuals' scatter (0 when
-    fixed; large where the data hardly determines alpha, as on a nearly circular arc); lam: lac.py's lam of the arc read from its
-    higher-curvature end; start_curvature, end_curvature: signed about `normal` (the points'
-    plane); length, turning (rad, signed about normal); start, start_tangent, end, end_tangent:
-    the fitted arc's ends (the feet of the first and the last point) and unit tangents there;
-    curve: a non-rational Part.BSplineCurve of the fitted LAC from start to end (degree 7,
-    within lac_bspline's default tolerances of it: errors); distances: each point's distance
-    to the fitted LAC (3-D: the part off the plane included), feet (n, 3): each point's
-    closest point on it, max_deviation, rms_deviation; points_used; points (n, 3); fit: the
-    core result (core.lac_fit.Fit)."""
+    fixed; large where the data hardly determines alpha, as on a nearly circular arc); lam:
+    lac.py's lam of the arc read from its higher-curvature end; start_curvature,
+    end_curvature: signed about `normal` (the points' plane); length, turning (rad, signed
+    about normal); start, start_tangent, end, end_tangent: the fitted arc's ends (the feet of
+    the first and the last point) and unit tangents there; curve: a non-rational
+    Part.BSplineCurve of the fitted LAC from start to end (degree 7, within CURVE_TOLERANCE of
+    it: errors); distances: each point's distance to the fitted LAC (3-D: the part off the
+    plane included), feet (n, 3): each point's closest point on it, max_deviation,
+    rms_deviation; points_used; points (n, 3); fit: the core result (core.lac_fit.Fit)."""
 
     def __init__(self, result, points):
         """result: a core Fit whose B-spline builds (see `fit_lac`)."""
@@ -129,7 +129,8 @@ def fit_lac(source, u_range=None, alpha=None, weights=None):
         if from_edge:
             raise ValueError(f"{where}: weights apply to points; an edge is sampled evenly "
                              "in arc length")
-        weights = arguments.array(where, "weights", weights, "None or one positive number per point")
+        weights = arguments.array(where, "weights", weights,
+                                  "None or one positive number per point")
     result = lac_fit.fit(points, alpha=alpha, weights=weights, where=where)
     try:
         return LACFit(result, points)

@@ -92,7 +92,8 @@ def bspline_distances(points, knots, poles, degree):
     for _ in range(6):
         offset = curve(at) - points
         d1, d2 = first(at), second(at)
-        step = -np.sum(offset * d1, axis=1) / (np.sum(d1 * d1, axis=1) + np.sum(offset * d2, axis=1))
+        slope = np.sum(d1 * d1, axis=1) + np.sum(offset * d2, axis=1)
+        step = -np.sum(offset * d1, axis=1) / slope
         at = np.clip(at + step, knots[0], knots[-1])
     return np.linalg.norm(curve(at) - points, axis=1)
 

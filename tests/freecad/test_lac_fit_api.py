@@ -188,3 +188,16 @@ def test_replace_keeps_g1_and_is_one_undo_step(doc):
     assert len(doc.Objects) == count + 1
     doc.undo()
     assert len(doc.Objects) == count
+
+
+def test_wire_of_measured_points(doc):
+    """A polyline through measured points (as a Draft Wire is): its vertices in order along
+    the wire are the data, whichever way its edges were stored."""
+    points = lac_vectors(-1.0, n=80)
+    wire = doc.addObject("Part::Feature", "Measured")
+    edges = [Part.LineSegment(a, b).toShape() for a, b in zip(points[:-1], points[1:])]
+    wire.Shape = Part.Wire(edges[::-1])          # stored backwards: sorted along the wire
+    doc.recompute()
+    fit = fa.make_lac_fit(wire)
+    assert fit.Feasible and fit.PointsUsed == 80, fit.Status
+    assert fit.Alpha == pytest.approx(-1.0, abs=1e-6)

@@ -65,7 +65,8 @@ def run():
     source = document.addObject("Part::Feature", "Source")
     source.Shape = spline.toShape()
     ends = []
-    for name, u, sign in (("Before", spline.FirstParameter, -1), ("After", spline.LastParameter, 1)):
+    for name, u, sign in (("Before", spline.FirstParameter, -1),
+                          ("After", spline.LastParameter, 1)):
         p, t = spline.value(u), spline.tangent(u)[0]
         line = document.addObject("Part::Feature", name)
         line.Shape = Part.LineSegment(p, p + t * (8 * sign)).toShape()
@@ -133,8 +134,8 @@ def run():
     replace[0].click()
     settle(1.0)
     made = [o for o in document.Objects if o.Name.startswith("LACReplacement")]
-    check("Replace closes the panel and makes the replacement", not FreeCADGui.Control.activeDialog()
-          and len(made) == 1 and made[0].Shape.isValid())
+    check("Replace closes the panel and makes the replacement",
+          not FreeCADGui.Control.activeDialog() and len(made) == 1 and made[0].Shape.isValid())
     if made:
         joins = fa.joins([ends[0], made[0], ends[1]])
         check("the replacement is G1 (or better) to both lines (OCC)",
