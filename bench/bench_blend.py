@@ -28,20 +28,11 @@ import FreeCAD  # noqa: E402
 import numpy as np  # noqa: E402
 
 import freecad_aesthetic as fa  # noqa: E402
-from table import record  # noqa: E402
+from table import median_ms, record  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "tests", "freecad"))
 from test_lac_blend_api import known_g2_data, random_g2_data  # noqa: E402
-
-
-def median_ms(jobs):
-    times = []
-    for job in jobs:
-        start = time.perf_counter()
-        job()
-        times.append(time.perf_counter() - start)
-    return 1e3 * float(np.median(times))
 
 
 def audit(count):

@@ -28,7 +28,7 @@ import Part  # noqa: E402
 
 import freecad_aesthetic as fa  # noqa: E402
 from freecad_aesthetic.core import lac, lac_fit  # noqa: E402
-from table import record  # noqa: E402
+from table import median_ms, record  # noqa: E402
 
 CORPUS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "..",
                       "shared", "corpus_real")
@@ -42,15 +42,6 @@ def known_points(rng):
     points = np.column_stack([z.real, z.imag, np.zeros(len(z))])
     chord = abs(z[-1] - z[0])
     return alpha, points + rng.normal(0.0, 1e-4 * chord, points.shape) * [1, 1, 0]
-
-
-def median_ms(jobs):
-    times = []
-    for job in jobs:
-        start = time.perf_counter()
-        job()
-        times.append(time.perf_counter() - start)
-    return 1e3 * float(np.median(times))
 
 
 def speed(count):

@@ -10,7 +10,19 @@ import argparse
 import json
 import math
 import os
+import statistics
 import sys
+import time
+
+
+def median_ms(jobs):
+    """The median wall time of the jobs (callables), in ms."""
+    times = []
+    for job in jobs:
+        start = time.perf_counter()
+        job()
+        times.append(time.perf_counter() - start)
+    return 1e3 * statistics.median(times)
 
 
 def record(job, ours, baseline=None, target=None, unit="ms", lower_is_better=True):
