@@ -164,7 +164,7 @@ def _attempt(segment, world, wanted, parameter, spans):
     the parameter overflows), result (degree, knots, world poles, errors, monotone) or None.
     segment: in its normalised frame; world: the data."""
     degree, knots, poles = _construct(segment, spans, parameter)
-    if not (np.all(np.isfinite(knots)) and knots[-1] > knots[0]):
+    if not (np.all(np.isfinite(knots)) and knots[-1] > knots[0] and np.all(np.isfinite(poles))):
         return math.inf, None    # this parameter overflows (arc length at e^700 curvature)
     poles = _to_world(poles, world)
     errors, monotone = _errors(segment, world, knots, poles, parameter)
