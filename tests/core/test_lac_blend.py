@@ -74,7 +74,7 @@ def test_the_blend_meets_the_data_g2_by_finite_differences(seed):
         return piece.radius * float(piece.curve.radius(theta))
     for piece in blend.pieces:
         for theta in np.linspace(0.2, 0.8, 4) * piece.turn:
-            assert finite_difference_frame(piece, theta, 1e-5)[1] == pytest.approx(
+            assert finite_difference_frame(piece, theta, 1e-4)[1] == pytest.approx(
                 radius(piece, theta), rel=1e-5)        # the differences' own error
     assert radius(first, 0.0) == pytest.approx(r0, rel=1e-12)
     assert radius(second, second.turn) == pytest.approx(r1, rel=1e-12)
