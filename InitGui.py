@@ -22,12 +22,12 @@ class AestheticWorkbench(FreeCADGui.Workbench):
 
     def Initialize(self):
         from freecad_aesthetic.gui import (blend_commands, comb_commands, commands,
-                                           continuity_commands, fit_commands, lac_commands,
-                                           tcubic_commands)
+                                           continuity_commands, fairing_commands,
+                                           fit_commands, lac_commands, tcubic_commands)
         names = [*commands.COMMANDS, *comb_commands.COMMANDS,
                  *continuity_commands.COMMANDS, *tcubic_commands.COMMANDS,
                  *lac_commands.COMMANDS, *blend_commands.COMMANDS,
-                 *fit_commands.COMMANDS]
+                 *fit_commands.COMMANDS, *fairing_commands.COMMANDS]
         from FreeCAD import Qt       # FreeCAD translates these names in context "Workbench"
         self.appendToolbar(Qt.QT_TRANSLATE_NOOP("Workbench", "Aesthetic analysis"), names)
         self.appendMenu(Qt.QT_TRANSLATE_NOOP("Workbench", "&Aesthetic"), names)

@@ -59,6 +59,7 @@ bench: install
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_joins.py
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_comb.py
 	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_tcubic_auto.py --sets 40 --grid 13 9
+	FA_BENCH_ROWS=$(BENCH_ROWS) $(PYTHON) bench/bench_fairing.py --edges 100
 	@# pyclothoids (the LAC baseline) is a bench-only dependency, in a venv of its own.
 	@if $(PYTHON) -m venv --system-site-packages $(BENCH_VENV) >/dev/null 2>&1 \
 	    && $(BENCH_VENV)/bin/pip install -q pyclothoids >/dev/null 2>&1; then \

@@ -63,7 +63,9 @@ def speed(count):
     record("fit_lac core / OCC approximate", core, occ)
 
 
-def edges(folder, limit):
+def edges(folder, limit, planar_only=True):
+    """Up to `limit` (name, edge) of the B-spline and Bezier edges (planar ones only, unless
+    not planar_only) of the real files in folder."""
     for path in sorted(glob.glob(os.path.join(folder, "*"))):
         ext = path.lower().rsplit(".", 1)[-1]
         try:
@@ -85,7 +87,7 @@ def edges(folder, limit):
         for shape in shapes:
             for edge in shape.Edges:
                 if _kind(edge) in ("Part::GeomBSplineCurve", "Part::GeomBezierCurve") \
-                        and edge.Length > 0 and _planar(edge):
+                        and edge.Length > 0 and (not planar_only or _planar(edge)):
                     yield f"{os.path.basename(path)}", edge
                     limit -= 1
                     if limit <= 0:

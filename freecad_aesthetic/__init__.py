@@ -37,6 +37,9 @@ The macro API::
     fit.alpha, fit.alpha_error, fit.lam, fit.curve, fit.max_deviation, fit.rms_deviation
     pieces = fa.fit_lac_pieces(edge)                # one fit per monotone piece, beside the LCG slope
     obj = fa.make_lac_fit((obj, "Edge1"))           # parametric LACFit document object
+    faired = fa.fair(edge, tolerance=0.02, extrema=None, keep_ends="G2")   # fewer extrema, within 0.02
+    faired.curve, faired.max_deviation, faired.extrema_before, faired.extrema_after, faired.pieces
+    obj = fa.make_faired_curve((obj, "Edge1"), tolerance=0.02)   # parametric FairedCurve object
     comb = fa.make_comb(obj)        # parametric curvature comb: obj, (obj, ["Edge1"]), [...]
 
 Every function checks its arguments first: a wrong kind is a TypeError, a bad value a
@@ -57,17 +60,21 @@ __all__ = ["analyze", "analyze_many", "analyze_nurbs", "joins", "analyze_chain",
            "analyze_chains", "make_continuity_check", "CurvatureReport", "make_comb", "tcubic_hermite",
            "make_tcubic_segment", "lac_hermite", "lac_feasible",
            "make_lac_segment", "lac_blend", "lac_blend_feasible", "lac_inflection_pair", "make_blend", "fit_lac", "fit_lac_pieces",
-           "make_lac_fit", "InfeasibleHermite"]
+           "make_lac_fit", "fair", "make_faired_curve", "InfeasibleHermite", "FairingError"]
 
 
 def __getattr__(name):
-    """CurvatureReport and InfeasibleHermite, imported on first use (see above)."""
+    """CurvatureReport, InfeasibleHermite and FairingError, imported on first use (see
+    above)."""
     if name == "CurvatureReport":
         from .core import CurvatureReport
         return CurvatureReport
     if name == "InfeasibleHermite":
         from .core.hermite import InfeasibleHermite
         return InfeasibleHermite
+    if name == "FairingError":
+        from .core.fairing import FairingError
+        return FairingError
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
@@ -314,3 +321,33 @@ def make_lac_fit(source, u_range=None, alpha=None, document=None, name="LACFit")
     in place of the source piece.  See freecad_aesthetic.objects.lac_fit."""
     from .objects.lac_fit import make_lac_fit as make
     return make(source, u_range, alpha, document, name)
+
+
+def fair(edge, tolerance, extrema=None, keep_ends="G2", alpha=None):
+    """The edge faired within `tolerance` (a length): a non-rational B-spline with the
+    source's parameters, degree (>= 3) and knots whose curvature has at most the extrema asked
+    for, its LCG pieces as straight as the tolerance allows.  edge: a Part.Edge or Part curve
+    whose curve is a non-rational B-spline or Bezier curve.  extrema: None (the significant
+    extrema are kept: those the curve cannot lose without moving by more than the tolerance)
+    or the number of interior curvature extrema wanted (0: monotone curvature; at most the
+    source's).  keep_ends: 'G0' | 'G1' | 'G2', the source's end points, tangents and
+    curvatures kept exactly.  alpha: None, or pull each monotone piece toward an LAC of this
+    slope.  Returns a Fairing: .curve, .max_deviation (<= tolerance), .extrema_before,
+    .extrema_after, .pieces (LCG slope and R^2 each), .energy_before, .energy_after (L^3
+    integral (dkappa/ds)^2 ds), summary().  fa.FairingError (a ValueError, with
+    .smallest_tolerance when one that would do was found) where the tolerance does not allow
+    the extrema asked for; ValueError for a line, a rational curve, bad arguments.  See
+    freecad_aesthetic.core.fairing."""
+    from .fc.fairing import fair as faired
+    return faired(edge, tolerance, extrema, keep_ends, alpha)
+
+
+def make_faired_curve(source, tolerance, extrema=None, keep_ends="G2", alpha=None,
+                      document=None, name="FairedCurve"):
+    """A parametric FairedCurve document object, recomputed: fa.fair of the edge `source`
+    ((object, "EdgeN")).  Its Shape is the faired curve; its results the extrema before and
+    after, the deviation and the energies.  freecad_aesthetic.objects.faired_curve.
+    replace_with_faired(obj) puts it in place of the source edge.  See
+    freecad_aesthetic.objects.faired_curve."""
+    from .objects.faired_curve import make_faired_curve as make
+    return make(source, tolerance, extrema, keep_ends, alpha, document, name)

@@ -56,6 +56,7 @@ SAMPLES_PER_SPAN = 8
 MIN_FREE_POLES = 6          # fewer free poles: mid-span knots are inserted first
 MAX_FREE_POLES = 400        # the normal equations are dense: their cost grows as its cube
 SLOPE_MARGIN = 0.02        # of a monotone stretch's mean |dkappa/ds|
+FEWEST_FIRST = 3            # extrema=None: the smallest sets tried in turn before bisection
 WINDOW = 0.1                # share of the stretches each side of a kept extremum
 MARGIN = 0.99               # of the tolerance at the samples (the dense check takes the rest)
 CHECK_FACTOR = 4            # the final deviation check: this many times denser samples
@@ -111,8 +112,13 @@ def fair(degree, knots, poles, tolerance, extrema=None, keep_ends="G2", normal=N
         raise ValueError("fair: poles must be a finite (n, 2) or (n, 3) array")
     if poles.shape[1] == 2:
         poles = np.column_stack([poles, np.zeros(len(poles))])
-    knots, poles = _insert_knots(degree, np.asarray(knots, dtype=float), poles,
-                                 2 * fixed + MIN_FREE_POLES)
+    knots = np.asarray(knots, dtype=float)
+    if len(knots) != len(poles) + degree + 1 or np.ptp(knots[:degree + 1]) or \
+            np.ptp(knots[-degree - 1:]) or np.any(np.diff(knots) < 0):
+        raise ValueError(f"fair: needs clamped knots (degree + 1 equal at each end, "
+                         f"non-decreasing, {len(poles) + degree + 1} of them for "
+                         f"{len(poles)} poles)")
+    knots, poles = _insert_knots(degree, knots, poles, 2 * fixed + MIN_FREE_POLES)
     if len(poles) - 2 * fixed > MAX_FREE_POLES:
         raise FairingError(f"fair: {len(poles) - 2 * fixed} free poles, more than the "
                            f"{MAX_FREE_POLES} fairing handles: split the edge and fair its parts")
@@ -225,13 +231,34 @@ def _chain(report):
 
 def _fewest(problem, chain, say):
     """extrema=None: the fairest curve of the smallest set of kept extrema that has one within
-    the tolerance, trying the sets from the smallest up; where none has, the fairest curve
-    within the tolerance with no slope constraint if it adds no extremum; else the source
-    itself (all its extrema are significant)."""
-    for kept in reversed(chain):
-        solution, _ = _with_set(problem, kept, say, at_most=True)
-        if solution is not None:
-            return solution
+    the tolerance: the FEWEST_FIRST smallest sets tried in turn, then bisection along the
+    rest of the chain (fewer extrema mostly need more deviation: where they do not, a set with
+    a few more extrema than possible is kept);
+    where none has one, the fairest curve within the tolerance with no slope constraint if it
+    adds no extremum; else the source itself (all its extrema are significant)."""
+    found = {}
+
+    def attempt(index):
+        found[index] = _with_set(problem, chain[index], say, at_most=True)[0]
+        return found[index] is not None
+    good, bad = 0, len(chain) - 1
+    for _ in range(FEWEST_FIRST):
+        if attempt(bad):
+            return found[bad]
+        if bad == good:
+            break
+        bad -= 1
+    bad += 1
+    while bad - good > 1:
+        middle = (good + bad) // 2
+        if attempt(middle):
+            good = middle
+        else:
+            bad = middle
+    if good not in found:
+        attempt(good)
+    if found[good] is not None:
+        return found[good]
     say("fairing: the fairest curve within the tolerance")
     start = _Solution(np.zeros(problem.unknowns), 0.0)
     for solution in (problem.fairest(None, start), start):
@@ -369,10 +396,11 @@ def _samples(knots, per_span):
 
 
 def _basis(degree, knots, u, derivative=0):
-    """(len(u), n) basis values (or their derivatives) at u."""
+    """(len(u), n) basis values (or their derivatives) at u, span by span (also across knots
+    where the curve is not that many times differentiable)."""
     n = len(knots) - degree - 1
     spline = BSpline(knots, np.eye(n), degree, extrapolate=False)
-    return np.nan_to_num((spline.derivative(derivative) if derivative else spline)(u))
+    return np.nan_to_num(spline(u, nu=derivative))
 
 
 class _Problem:
@@ -394,7 +422,8 @@ class _Problem:
         self.near_u = np.sort(np.r_[self.u, np.unique(knots)])
         self.near_basis = _basis(degree, knots, self.near_u)[:, self.free]
         self.near_points = self.spline(self.near_u)
-        self.first, self.second = self.spline.derivative(1), self.spline.derivative(2)
+        self.first = lambda u: self.spline(u, nu=1)
+        self.second = lambda u: self.spline(u, nu=2)
         self.check_u = np.linspace(knots[0], knots[-1],
                                    CHECK_FACTOR * SAMPLES_PER_SPAN * len(np.unique(knots)) + 1)
         self.s = report.arc_length(self.u) / self.size

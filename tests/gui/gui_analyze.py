@@ -184,8 +184,8 @@ def run():
     check("the main commands have Y shortcuts", all(ours.get(name, "").startswith("Y, ") for
           name in (ANALYZE, CLEAR, "Aesthetic_CurvatureComb", "Aesthetic_TCubicSegment",
                    "Aesthetic_LACSegment", "Aesthetic_CheckContinuity", "Aesthetic_Blend",
-                   "Aesthetic_FitLAC"))
-          and len(set(ours.values()) - {""}) == 8, ours)
+                   "Aesthetic_FitLAC", "Aesthetic_FairCurve"))
+          and len(set(ours.values()) - {""}) == 9, ours)
     for workbench in ("PartWorkbench", "PartDesignWorkbench", "SketcherWorkbench",
                       "DraftWorkbench"):
         FreeCADGui.activateWorkbench(workbench)    # their commands get registered

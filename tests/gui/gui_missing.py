@@ -38,7 +38,7 @@ for _name in [m for m in sys.modules if m.split(".")[0] in (BLOCKED, "freecad_ae
     del sys.modules[_name]
 COMMANDS = ("Aesthetic_AnalyzeCurvature", "Aesthetic_ClearAnalysis", "Aesthetic_CurvatureComb",
             "Aesthetic_TCubicSegment", "Aesthetic_TCubicMaps", "Aesthetic_LACSegment",
-            "Aesthetic_Blend", "Aesthetic_FitLAC")
+            "Aesthetic_Blend", "Aesthetic_FitLAC", "Aesthetic_FairCurve")
 
 
 def said(before, package):
@@ -111,6 +111,21 @@ def run():
     else:
         check("fit: none made, one line about scipy", not fits and said(before, "scipy"),
               report_text()[len(before):][-600:])
+
+    select(document, wavy, "Edge1")
+    before = report_text()
+    FreeCADGui.runCommand("Aesthetic_FairCurve")
+    settle(0.5)
+    faired = [o for o in document.Objects if o.Name.startswith("FairedCurve")]
+    if BLOCKED == "matplotlib":
+        check("fairing: made and valid without matplotlib, its panel open", len(faired) == 1
+              and faired[0].isValid() and FreeCADGui.Control.activeDialog(),
+              [(o.Name, o.Status) for o in faired])
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+    else:
+        check("fairing: none made, one line about scipy", not faired
+              and said(before, "scipy"), report_text()[len(before):][-600:])
 
     before = report_text()
     FreeCADGui.runCommand("Aesthetic_TCubicMaps")

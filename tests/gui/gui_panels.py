@@ -116,6 +116,14 @@ def run():
     task_button(QtGui.QDialogButtonBox.Ok).click()
     settle()
 
+    from freecad_aesthetic.gui.fairing_commands import create_faired_curve
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(document.Name, wavy.Name, "Edge1")
+    panel = create_faired_curve()
+    check_panel("fairing", panel.form)
+    task_button(QtGui.QDialogButtonBox.Ok).click()
+    settle()
+
     for name, command in (("tcubic", "Aesthetic_TCubicSegment"), ("lac", "Aesthetic_LACSegment"),
                           ("blend", "Aesthetic_Blend")):
         pick_facing_ends(document, into, out)

@@ -115,8 +115,8 @@ def run():
             check(f"import gui.{name}", False, traceback.format_exc(limit=3))
     check("every gui module imports", imported == modules, sorted(set(modules) - set(imported)))
 
-    from freecad_aesthetic.gui import (blend_panel, comb_panel, continuity_panel, fit_panel,
-                                       lac_panel, panel, tcubic_panel)
+    from freecad_aesthetic.gui import (blend_panel, comb_panel, continuity_panel, fairing_panel,
+                                       fit_panel, lac_panel, panel, tcubic_panel)
     document = FreeCAD.newDocument("PySide6")
     curve = Part.BSplineCurve()
     curve.interpolate([FreeCAD.Vector(x, y, 0) for x, y in
@@ -136,13 +136,15 @@ def run():
                                      end_tangent=V(0, 1, 0), start_curvature=0.125,
                                      end_curvature=0.2, alpha=0.5)
     objects["fit"] = fa.make_lac_fit((source, "Edge1"))
+    objects["fairing"] = fa.make_faired_curve((source, "Edge1"), 0.05)
     panels = {"comb": lambda: comb_panel.CombTaskPanel(objects["comb"]),
               "tcubic": lambda: tcubic_panel.TCubicTaskPanel(objects["tcubic"], "ends"),
               "lac": lambda: lac_panel.LACTaskPanel(objects["lac"], "ends"),
               "continuity": lambda: continuity_panel.ContinuityTaskPanel(
                   objects["continuity"]),
               "blend": lambda: blend_panel.BlendTaskPanel(objects["blend"], "ends"),
-              "fit": lambda: fit_panel.FitTaskPanel(objects["fit"], "source")}
+              "fit": lambda: fit_panel.FitTaskPanel(objects["fit"], "source"),
+              "fairing": lambda: fairing_panel.FairingTaskPanel(objects["fairing"], "source")}
     standard = QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel
     for name, make in panels.items():
         try:
