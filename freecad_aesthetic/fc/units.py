@@ -14,3 +14,8 @@ def user_length_unit(magnitude=1.0):
     _, factor, name = units.schemaTranslate(units.Quantity(max(abs(magnitude), 1e-12),
                                                            units.Length), units.getSchema())
     return SYMBOLS.get(name, name), float(factor)
+
+
+def user_length(value):
+    """A length in mm as the user's unit schema shows it (with its unit)."""
+    return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString

@@ -31,6 +31,23 @@ def tell(message, warning=False):
     FreeCADGui.getMainWindow().statusBar().showMessage(message, STATUS_SECONDS * 1000)
 
 
+def made_through_console(title, call, kind):
+    """The object of type `kind` that the make_* call (Python text) makes when run through the
+    console (so that a macro repeats it) inside a new transaction named `title`; None, the
+    transaction aborted and a line in the Report view, when it makes none."""
+    document = FreeCAD.ActiveDocument
+    document.openTransaction(title)
+    FreeCADGui.addModule("freecad_aesthetic")
+    FreeCADGui.doCommand(f"freecad_aesthetic.{call}")
+    obj = document.ActiveObject
+    if getattr(getattr(obj, "Proxy", None), "Type", None) == kind:
+        return obj
+    document.abortTransaction()
+    tell(translate("Aesthetic", "{}: nothing was made (see the Report view)").format(title),
+         True)
+    return None
+
+
 def source_text(pairs):
     """Python text of [(object, [sub-element names])] as the macro API takes it (an object
     alone for all its edges): the commands run it with FreeCADGui.doCommand, so that the macro

@@ -10,8 +10,9 @@ from pivy import coin
 import FreeCAD
 import FreeCADGui
 
-from .commands import ICONS, QT_TRANSLATE_NOOP, tell, translate
+from .commands import ICONS, QT_TRANSLATE_NOOP, made_through_console, tell, translate
 from .requirements import available
+from .fit_commands import picked_source
 from .tcubic_commands import SegmentViewProvider
 
 ICON = os.path.join(ICONS, "AestheticFairCurve.svg")
@@ -22,21 +23,14 @@ COMB_TEETH_PER_SPAN = 12
 
 
 def picked_edge(selection):
-    """(make_faired_curve's source as Python text, description) for a getSelectionEx() list:
-    one edge (or a one-edge object).  ValueError saying what to pick otherwise."""
-    if len(selection) != 1 or len(selection[0].SubElementNames) > 1:
+    """(make_faired_curve's source as Python text, description, the edge) for a
+    getSelectionEx() list: one edge (or a one-edge object).  ValueError saying what to pick
+    otherwise."""
+    code, description = picked_source(selection)
+    if not code.startswith("("):          # an object of points, or of several edges
         raise ValueError(translate("Aesthetic", "pick one edge"))
     item = selection[0]
-    obj = item.Object
-    names = list(item.SubElementNames)
-    shape = getattr(obj, "Shape", None)
-    if not names and shape is not None and not shape.isNull() and len(shape.Edges) == 1:
-        names = ["Edge1"]
-    if not names or not names[0].startswith("Edge"):
-        raise ValueError(translate("Aesthetic", "{} is not an edge: pick an edge").format(
-            f"{obj.Label}.{names[0]}" if names else obj.Label))
-    reference = f"FreeCAD.getDocument({obj.Document.Name!r}).getObject({obj.Name!r})"
-    return f"({reference}, {names[0]!r})", f"{obj.Label}.{names[0]}"
+    return code, description, item.Object.Shape.getElement(description.split(".")[-1])
 
 
 class CreateFairedCurve:
@@ -65,23 +59,14 @@ def create_faired_curve():
         return None
     selection = FreeCADGui.Selection.getSelectionEx()
     try:
-        code, description = picked_edge(selection)
+        code, description, edge = picked_edge(selection)
     except ValueError as error:
         tell(translate("Aesthetic", "{}: {}").format(title, error), warning=True)
         return None
-    obj = selection[0].Object
-    name = description.split(".")[-1]
-    length = obj.Shape.getElement(name).Length if hasattr(obj, "Shape") else 0.0
-    tolerance = float(f"{max(1e-3 * length, 1e-4):.1g}")      # a round figure (>= the box's least)
-    document = FreeCAD.ActiveDocument
-    document.openTransaction(title)
-    FreeCADGui.addModule("freecad_aesthetic")     # through the console: a macro repeats it
-    FreeCADGui.doCommand(f"freecad_aesthetic.make_faired_curve({code}, {tolerance!r})")
-    faired = document.ActiveObject
-    if getattr(getattr(faired, "Proxy", None), "Type", None) != "FairedCurve":
-        document.abortTransaction()
-        tell(translate("Aesthetic", "{}: nothing was faired (see the Report view)").format(
-            title), True)
+    tolerance = float(f"{max(1e-3 * edge.Length, 1e-4):.1g}")   # round, >= the box's least
+    faired = made_through_console(title, f"make_faired_curve({code}, {tolerance!r})",
+                                  "FairedCurve")
+    if faired is None:
         return None
     FreeCADGui.Selection.clearSelection()
     from .fairing_panel import FairingTaskPanel

@@ -13,9 +13,9 @@ closes the panel.  OK commits the transaction the command opened, Cancel aborts 
 """
 from PySide import QtCore, QtGui
 
+from ..fc.units import user_length
 from ..objects.faired_curve import replace_with_faired
 from .commands import tell, translate
-from .fit_panel import user_length
 from .tcubic_panel import LAMP, TCubicTaskPanel, _add_ends, _quietly
 
 CURVATURE_SAMPLES_PER_SPAN = 16

@@ -9,7 +9,7 @@ from pivy import coin
 import FreeCAD
 import FreeCADGui
 
-from .commands import ICONS, QT_TRANSLATE_NOOP, tell, translate
+from .commands import ICONS, QT_TRANSLATE_NOOP, made_through_console, tell, translate
 from .requirements import available
 from .tcubic_commands import SegmentViewProvider
 
@@ -71,15 +71,8 @@ def create_fit():
     except ValueError as error:
         tell(translate("Aesthetic", "{}: {}").format(title, error), warning=True)
         return None
-    document = FreeCAD.ActiveDocument
-    document.openTransaction(title)
-    FreeCADGui.addModule("freecad_aesthetic")     # through the console: a macro repeats it
-    FreeCADGui.doCommand(f"freecad_aesthetic.make_lac_fit({code})")
-    obj = document.ActiveObject
-    if getattr(getattr(obj, "Proxy", None), "Type", None) != "LACFit":
-        document.abortTransaction()
-        tell(translate("Aesthetic", "{}: nothing was fitted (see the Report view)").format(
-            title), True)
+    obj = made_through_console(title, f"make_lac_fit({code})", "LACFit")
+    if obj is None:
         return None
     FreeCADGui.Selection.clearSelection()
     from .fit_panel import FitTaskPanel

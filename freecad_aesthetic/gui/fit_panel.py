@@ -13,9 +13,8 @@ OK commits the transaction the command opened, Cancel aborts it.
 import numpy as np
 from PySide import QtGui
 
-import FreeCAD
-
 import freecad_aesthetic as fa
+from ..fc.units import user_length
 from ..objects.lac_fit import replace_with_fit, source_data
 from .commands import tell, translate
 from .lac_panel import ALPHA_RANGE, SLIDER_STEPS, _alpha_to_slider, _slider_to_alpha
@@ -23,11 +22,6 @@ from .tcubic_panel import LAMP, TCubicTaskPanel, _add_ends, _quietly, _slider_ro
 
 LCG_SAMPLES_PER_SPAN = 8
 PLOT_HEIGHT = 380          # two plots stacked
-
-
-def user_length(value):
-    """A length in mm as the user's unit schema shows it."""
-    return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString
 
 
 def source_lcg(obj):

@@ -24,6 +24,7 @@ import Part
 from .. import arguments
 from ..core.fairing import KEEP_ENDS, FairingError
 from ..fc.fairing import fair
+from ..fc.units import user_length
 from .base import FeatureProxy, transaction
 from .tcubic_segment import SOURCE_ERRORS, add_segment, linked_edge
 
@@ -65,11 +66,6 @@ RESULTS = (
      "The fitted LCG slope of each monotone piece of the faired curve"),
     ("App::PropertyFloatList", "LCGR2", "Result", "R^2 of each piece's LCG line"),
 )
-
-
-def _length(value):
-    """A length as the user's unit schema shows it."""
-    return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString
 
 
 def source_edge(obj):
@@ -118,8 +114,8 @@ class FairedCurve(FeatureProxy):
         obj.Feasible = True
         self.problem_solved()
         obj.Status = (f"curvature extrema {result.extrema_before} -> {result.extrema_after}, "
-                      f"deviation {_length(result.max_deviation)} (tolerance "
-                      f"{_length(obj.Tolerance)}), energy {result.energy_before:.4g} -> "
+                      f"deviation {user_length(result.max_deviation)} (tolerance "
+                      f"{user_length(obj.Tolerance)}), energy {result.energy_before:.4g} -> "
                       f"{result.energy_after:.4g}")
         obj.Shape = result.curve.toShape()
 

@@ -31,6 +31,7 @@ import Part
 from .. import arguments
 from ..fc.adapter import container_placement
 from ..fc.fitting import fit_lac
+from ..fc.units import user_length
 from ..fc.segments import lac_hermite
 from .lac_segment import admissible_alpha
 from .base import FeatureProxy, transaction
@@ -89,11 +90,6 @@ def source_data(obj):
     return [to_obj.multVec(v.Point) for v in vertices], None
 
 
-def _length(value):
-    """A length as the user's unit schema shows it."""
-    return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString
-
-
 class LACFit(FeatureProxy):
     """Proxy of a Part::FeaturePython nearest-LAC fit."""
     TYPE, SETTINGS, RESULTS = "LACFit", SETTINGS, RESULTS
@@ -131,8 +127,8 @@ class LACFit(FeatureProxy):
         alpha = (f"alpha = {result.alpha:.4g} (given)" if not obj.AutoAlpha else
                  "a circular arc (alpha undetermined)" if result.fit.circular else
                  f"alpha = {result.alpha:.4f} +- {result.alpha_error:.2g}")
-        obj.Status = (f"{alpha}, deviation max {_length(result.max_deviation)}, rms "
-                      f"{_length(result.rms_deviation)} over {result.points_used} points")
+        obj.Status = (f"{alpha}, deviation max {user_length(result.max_deviation)}, rms "
+                      f"{user_length(result.rms_deviation)} over {result.points_used} points")
         obj.Shape = result.curve.toShape()
 
     def has_problem(self, obj):
