@@ -21,7 +21,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="107"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="124"/>
         <source>; {} skipped (see the Report view)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -121,72 +121,77 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="75"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="46"/>
+        <source>{}: nothing was made (see the Report view)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="92"/>
         <source>{}: nothing selected. Select edges in the 3D view or objects in the tree.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="81"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="98"/>
         <source>{}: skipped {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="83"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="100"/>
         <source>{}: no edges in the selection ({}).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="98"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="115"/>
         <source>{}: nothing was made (see the Report view).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="146"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="163"/>
         <source>Analyze curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="150"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="167"/>
         <source>Analyze curvature: nothing selected. Select edges in the 3D view or objects in the tree.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="207"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="224"/>
         <source>Analyze curvature: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="209"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="226"/>
         <source>Analyze curvature: nothing to analyse. {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="210"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="227"/>
         <source>The selection has no edges.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="213"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="230"/>
         <source>Analyze curvature: drawing the plots</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="215"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="232"/>
         <source>Analyze curvature: drawing the plots of {} curve(s)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="221"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="238"/>
         <source>Analyze curvature: {} edge(s), {} extremum(a), {} inflection(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="223"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="240"/>
         <source>; {} chain(s) of edges plotted as one curve each</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="310"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="327"/>
         <source>Clear analysis: removed the analysis from {} view(s)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -208,53 +213,154 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="102"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="96"/>
         <source>Automatic α (fitted)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="103"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="97"/>
         <source>Fit α too; otherwise the fit keeps the α set below</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="108"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="102"/>
         <location filename="../freecad_aesthetic/gui/lac_panel.py" line="83"/>
         <source>α (LCG slope)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="113"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="36"/>
+        <source>source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="38"/>
+        <source>faired</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="46"/>
+        <source>curvature extrema {} → {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="66"/>
+        <source>The largest distance the faired curve may have from the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="68"/>
+        <source>Tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="70"/>
+        <source>Automatic extrema</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="71"/>
+        <source>Keep the significant curvature extrema (those the curve cannot lose within the tolerance) and remove the rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="76"/>
+        <source>Interior curvature extrema wanted (0: monotone curvature)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="79"/>
+        <source>Extrema</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="83"/>
+        <source>What is kept of the source&apos;s ends exactly: G0 points, G1 and tangents, G2 and curvatures (the joins with its neighbours)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="86"/>
+        <source>Keep ends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="88"/>
+        <source>Pull toward α</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="89"/>
+        <source>Pull each monotone piece toward a log-aesthetic curve of this LCG slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="103"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="107"/>
         <source>Replace</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="114"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="104"/>
+        <source>Put the faired curve in place of the source edge (its ends kept as chosen, so the joins with its neighbours stay) and close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="156"/>
+        <source>&lt;b&gt;Faired.&lt;/b&gt; </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="157"/>
+        <source>&lt;b&gt;Not faired:&lt;/b&gt; </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="159"/>
+        <source>Curvature extrema: {} → {}; deviation {} (tolerance {})</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="164"/>
+        <source>A tolerance of {} would allow it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="181"/>
+        <source>Fair curve: nothing replaced: {}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="183"/>
+        <source>Fair curve: {} replaced by {} (ends kept {})</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="108"/>
         <source>Put the LAC in place of the source piece (between its ends, with its end tangents: G1 with its neighbours where that is possible) and close</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="155"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="149"/>
         <source>&lt;b&gt;Fitted.&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="156"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="150"/>
         <source>&lt;b&gt;No fit:&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="157"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="151"/>
         <source>Deviation: max {}, RMS {} over {} points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="174"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="168"/>
         <source>Fit LAC: nothing replaced: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="177"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="171"/>
         <source>Fit LAC: {} replaced by {}: {}</source>
         <translation type="unfinished"></translation>
     </message>
@@ -336,7 +442,8 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="93"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="110"/>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="64"/>
         <location filename="../freecad_aesthetic/gui/fit_commands.py" line="72"/>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="116"/>
         <source>{}: {}</source>
@@ -643,22 +750,34 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/fit_commands.py" line="66"/>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="99"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="93"/>
         <source>Fit LAC</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="81"/>
-        <source>{}: nothing was fitted (see the Report view)</source>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="31"/>
+        <source>pick one edge</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="86"/>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="57"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="58"/>
+        <source>Fair curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="73"/>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="79"/>
         <source>Source: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="112"/>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="104"/>
+        <source>faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fit_commands.py" line="105"/>
         <source>LAC fit</source>
         <translation type="unfinished"></translation>
     </message>
@@ -666,12 +785,12 @@
 <context>
     <name>Aesthetic_AnalyzeCurvature</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="280"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="297"/>
         <source>Analyze curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="281"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="298"/>
         <source>Curvature extrema, inflections, monotone pieces and their logarithmic curvature graph (slope alpha) of the selected edges, or of all edges of the selected objects</source>
         <translation type="unfinished"></translation>
     </message>
@@ -705,12 +824,12 @@
 <context>
     <name>Aesthetic_ClearAnalysis</name>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="298"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="315"/>
         <source>Clear analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/commands.py" line="299"/>
+        <location filename="../freecad_aesthetic/gui/commands.py" line="316"/>
         <source>Remove the painted curves, feature markers and read-out marks from the 3D views</source>
         <translation type="unfinished"></translation>
     </message>
@@ -725,6 +844,19 @@
     <message>
         <location filename="../freecad_aesthetic/gui/comb_commands.py" line="40"/>
         <source>A parametric curvature comb (teeth, envelope, markers at the curvature extrema and inflections) on the selected edges, or on all edges of the selected objects</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Aesthetic_FairCurve</name>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="39"/>
+        <source>Fair curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../freecad_aesthetic/gui/fairing_commands.py" line="40"/>
+        <source>Fair the selected edge within a tolerance: fewer curvature extrema (only the significant ones, or as many as asked), straighter LCG pieces, the ends kept G0, G1 or G2; Replace puts it in place of the source</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
