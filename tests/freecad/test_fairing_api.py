@@ -47,9 +47,10 @@ def wiggly_curve(spans=10, move=0.1, offset=(0.0, 0.0, 0.0)):
 
 def occ_distance(a, b, samples=200):
     """The larger of the two one-way distances between edges a and b, by distToShape of
-    sample points."""
+    points at equal parameter steps (OCC's discretize fails on some real edges)."""
     def one_way(x, y):
-        return max(y.distToShape(Part.Vertex(p))[0] for p in x.discretize(samples))
+        return max(y.distToShape(Part.Vertex(x.valueAt(u)))[0]
+                   for u in np.linspace(*x.ParameterRange, samples))
     return max(one_way(a, b), one_way(b, a))
 
 
