@@ -200,6 +200,25 @@ def test_real_edges_never_over_the_tolerance_nor_more_extrema():
     assert outcomes["faired"] >= 30
 
 
+def test_font_glyph_outlines():
+    """The outlines of letters (TrueType: quadratic B-splines, raised to cubic): never further
+    than 1e-3 of an edge's length (OCC), never more extrema, some removed."""
+    from matplotlib import font_manager
+    path = font_manager.findfont("DejaVu Sans")
+    letters = Part.makeWireString("aesgS&", os.path.dirname(path) + os.sep,
+                                  os.path.basename(path), 50.0)
+    edges = [e for letter in letters for wire in letter for e in wire.Edges
+             if isinstance(e.Curve, Part.BSplineCurve)]
+    removed = 0
+    for edge in edges:
+        tolerance = 1e-3 * edge.Length
+        result = fa.fair(edge, tolerance)
+        assert result.extrema_after <= result.extrema_before
+        assert occ_distance(edge, result.curve.toShape(), 40) <= tolerance * (1 + 1e-9)
+        removed += result.extrema_before - result.extrema_after
+    assert len(edges) > 100 and removed > 10, (len(edges), removed)
+
+
 # -- the document object -------------------------------------------------------------------
 def source_object(doc, move=0.1, name="Source"):
     obj = doc.getObject(name) or doc.addObject("Part::Feature", name)
