@@ -275,10 +275,11 @@ def run():
     FreeCADGui.Selection.clearSelection()
     before = report_text()
     FreeCADGui.runCommand(COMMAND)
+    shown = status_text()        # at once: a busy machine's late repaint may clear it
     settle()
     check("nothing selected: a message, no check", not checks_in(document)
-          and "nothing selected" in status_text()
-          and "nothing selected" in report_text()[len(before):], status_text())
+          and "nothing selected" in shown
+          and "nothing selected" in report_text()[len(before):], shown)
 
     undo_before = document.UndoCount
     FreeCADGui.Selection.addSelection(document.Name, profile.Name)
