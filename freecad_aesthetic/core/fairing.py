@@ -63,6 +63,7 @@ CHECK_FACTOR = 4            # the final deviation check: this many times denser 
 VIOLATION_TOLERANCE = 1e-6   # of a constraint's scale (tolerances, mean slopes): negligible
 NEAREST_UNIT = 1e-3         # of the extent: the unit of distance of the nearest curve
 SOLVER_ITERATIONS = 100
+STALL_ITERATIONS = 15
 STEP_TOLERANCE = 1e-6       # of the tolerance: a step this small ends the solve
 SETTLED = 1e-6              # so does a feasible step that lowers |r|^2 by less than this share
 FOOT_ITERATIONS = 8         # Newton steps of a closest point (from the same parameter)
@@ -281,12 +282,18 @@ def _sqp(objective, constraints, start):
     Levenberg-Marquardt damping, each step's quadratic program solved as a least-distance
     problem by non-negative least squares (Lawson and Hanson); a step is taken when it lowers
     the constraint violation, or keeps it negligible and lowers |r|^2.  Stops when a step
-    moves no unknown by STEP_TOLERANCE or, feasible, lowers |r|^2 by less than SETTLED of it."""
+    moves no unknown by STEP_TOLERANCE or, feasible, lowers |r|^2 by less than SETTLED of it,
+    or when the violation has not halved over STALL_ITERATIONS steps (no feasible point near)."""
     x = np.array(start, dtype=float)
     r, jac = objective(x)
     c, c_jac = constraints(x)
     damping = 1e-3
+    violations = []
     for _ in range(SOLVER_ITERATIONS):
+        violations.append(_violation(c))
+        if len(violations) > STALL_ITERATIONS and violations[-1] > VIOLATION_TOLERANCE and \
+                violations[-1] > 0.5 * violations[-1 - STALL_ITERATIONS]:
+            break
         step = None
         while damping < 1e12:
             step = _qp_step(r, jac, c, c_jac, damping)
@@ -339,8 +346,9 @@ def _qp_step(r, jac, c, c_jac, damping):
     if abs(residual[-1]) > 1e-12:
         return np.linalg.solve(upper, target - residual[:-1] / residual[-1])
     violated = c < 0          # infeasible model: a damped least-squares step toward c >= 0
-    rows = np.vstack([c_jac[violated], math.sqrt(damping) * np.diag(scale)])
-    return np.linalg.lstsq(rows, np.r_[-c[violated], np.zeros(n)], rcond=None)[0]
+    rows = c_jac[violated]
+    return np.linalg.solve(rows.T @ rows + damping * np.diag(scale ** 2),
+                           -rows.T @ c[violated])
 
 
 def _local(r1, r2, r3, normal):
