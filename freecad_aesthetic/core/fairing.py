@@ -152,27 +152,33 @@ def fair(degree, knots, poles, tolerance, extrema=None, keep_ends="G2", normal=N
 
 def _with_set(problem, kept, say, at_most=False):
     """(Fairing or None, tolerance or None) for a set of kept extrema: the fairest curve from
-    the source; failing that, the nearest curve and the fairest from it, then the nearest
-    itself if within the tolerance.  The tolerance returned is what the nearest curve needs
+    the source; failing that, the fairest from the nearest curve, then the nearest itself, if
+    that is within the tolerance.  The tolerance returned is what the nearest curve needs
     (it passes every check at that tolerance), None where it fails its analysis."""
     start = _Solution(np.zeros(problem.unknowns), 0.0)
     say(f"fairing: the fairest curve with {len(kept)} curvature extrema")
-    candidates = [problem.fairest(kept, start)]
-    if candidates[0] is start:
-        candidates = []
-    for round_ in range(2):
-        for solution in candidates:
-            try:
-                return problem.result(solution, kept, len(kept), at_most), None
-            except FairingError:
-                pass
-        if round_ == 0:
-            say(f"fairing: the nearest curve with {len(kept)} curvature extrema")
-            nearest = problem.nearest(kept)
-            within = nearest.deviation <= MARGIN * problem.tolerance
-            fairest = problem.fairest(kept, nearest) if within else nearest
-            candidates = [fairest, nearest] if fairest is not nearest else [nearest] * within
+    fairing = _checked(problem, problem.fairest(kept, start), kept, at_most)
+    if fairing is not None:
+        return fairing, None
+    say(f"fairing: the nearest curve with {len(kept)} curvature extrema")
+    nearest = problem.nearest(kept)
+    if nearest.deviation <= MARGIN * problem.tolerance:
+        fairing = _checked(problem, problem.fairest(kept, nearest), kept, at_most) or \
+            _checked(problem, nearest, kept, at_most)
+        if fairing is not None:
+            return fairing, None
     return None, problem.needs(nearest, len(kept), at_most)
+
+
+def _checked(problem, solution, kept, at_most):
+    """problem.result of a solution that moved the curve, or None where it fails the checks
+    (or moved nothing: a solve that found no better point)."""
+    if not solution.x.any():
+        return None
+    try:
+        return problem.result(solution, kept, len(kept), at_most)
+    except FairingError:
+        return None
 
 
 def _check_arguments(degree, tolerance, extrema, keep_ends, alpha):
@@ -222,8 +228,6 @@ def _chain(report):
         if len(kept) > 1 and math.copysign(1, sequence[-3] - sequence[-1]) == \
                 math.copysign(1, sequence[-3] - sequence[-2]):
             options.append((abs(sequence[-2] - sequence[-1]), len(kept) - 1, 1))
-        if not options:
-            options.append((0.0, 0, 1))
         _, j, count = min(options)
         del kept[j:j + count]
         chain.append(tuple(kept))
