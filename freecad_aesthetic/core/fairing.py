@@ -60,10 +60,11 @@ FEWEST_FIRST = 3            # extrema=None: the smallest sets tried in turn befo
 WINDOW = 0.1                # share of the stretches each side of a kept extremum
 MARGIN = 0.99               # of the tolerance at the samples (the dense check takes the rest)
 CHECK_FACTOR = 4            # the final deviation check: this many times denser samples
+ACTIVE_BAND = 0.5           # constraints further than this (their scale) from the bound: out
 VIOLATION_TOLERANCE = 1e-6   # of a constraint's scale (tolerances, mean slopes): negligible
 NEAREST_UNIT = 1e-3         # of the extent: the unit of distance of the nearest curve
-SOLVER_ITERATIONS = 100
-STALL_ITERATIONS = 15
+SOLVER_ITERATIONS = 60
+STALL_ITERATIONS = 10
 STEP_TOLERANCE = 1e-6       # of the tolerance: a step this small ends the solve
 SETTLED = 1e-6              # so does a feasible step that lowers |r|^2 by less than this share
 FOOT_ITERATIONS = 8         # Newton steps of a closest point (from the same parameter)
@@ -294,13 +295,19 @@ def _sqp(objective, constraints, start):
     damping = 1e-3
     violations = []
     for _ in range(SOLVER_ITERATIONS):
+        normal, gradient = jac.T @ jac, jac.T @ r
         violations.append(_violation(c))
         if len(violations) > STALL_ITERATIONS and violations[-1] > VIOLATION_TOLERANCE and \
                 violations[-1] > 0.5 * violations[-1 - STALL_ITERATIONS]:
             break
         step = None
         while damping < 1e12:
-            step = _qp_step(r, jac, c, c_jac, damping)
+            try:
+                step = _qp_step(normal, gradient, c, c_jac, damping)
+            except np.linalg.LinAlgError:      # a singular model: damp more
+                damping *= 4.0
+                step = None
+                continue
             trial = x + step
             r_trial, jac_trial = objective(trial)
             c_trial, c_jac_trial = constraints(trial)
@@ -327,17 +334,20 @@ def _violation(c):
     return float(max(0.0, -np.min(c))) if len(c) else 0.0
 
 
-def _qp_step(r, jac, c, c_jac, damping):
-    """The step d minimising |r + J d|^2 + damping |diag d|^2 subject to c + C d >= 0, as the
-    least-distance problem of Lawson and Hanson (ch. 23) by NNLS; where the linearised
-    constraints cannot all be met, the damped step that least violates them."""
-    n = jac.shape[1]
-    scale = np.sqrt(np.maximum(np.sum(jac * jac, axis=0), 1e-12 * max(np.max(
-        np.sum(jac * jac, axis=0)), 1e-300)))
-    a = np.vstack([jac, math.sqrt(damping) * np.diag(scale)])
-    b = np.r_[-r, np.zeros(n)]
-    q, upper = np.linalg.qr(a)
-    target = q.T @ b                                   # min |y - target|^2, y = upper d
+def _qp_step(normal, gradient, c, c_jac, damping):
+    """The step d minimising |r + J d|^2 + damping |diag d|^2 subject to c + C d >= 0 (normal
+    = J^T J, gradient = J^T r, diag that of J's column norms), as the least-distance problem
+    of Lawson and Hanson (ch. 23) by NNLS; where the linearised constraints cannot all be
+    met, the damped step that least violates them.  Only the constraints within ACTIVE_BAND
+    of their bound enter (the others are far from it; a step that breaks one is refused by
+    `_sqp` and retried shorter)."""
+    n = len(gradient)
+    near = c < ACTIVE_BAND
+    c, c_jac = c[near], c_jac[near]
+    squares = np.maximum(np.diag(normal), 1e-9 * max(np.max(np.diag(normal)), 1e-300))
+    # |r + J d|^2 + damping |diag d|^2 = |upper d - target|^2 + const, upper^T upper = H
+    upper = np.linalg.cholesky(normal + damping * np.diag(squares)).T
+    target = np.linalg.solve(upper.T, -gradient)       # min |y - target|^2, y = upper d
     if not len(c):
         return np.linalg.solve(upper, target)
     e = np.linalg.solve(upper.T, c_jac.T).T            # C upper^-1
@@ -351,8 +361,7 @@ def _qp_step(r, jac, c, c_jac, damping):
         return np.linalg.solve(upper, target - residual[:-1] / residual[-1])
     violated = c < 0          # infeasible model: a damped least-squares step toward c >= 0
     rows = c_jac[violated]
-    return np.linalg.solve(rows.T @ rows + damping * np.diag(scale ** 2),
-                           -rows.T @ c[violated])
+    return np.linalg.solve(rows.T @ rows + damping * np.diag(squares), -rows.T @ c[violated])
 
 
 def _local(r1, r2, r3, normal):
@@ -368,6 +377,22 @@ def _local(r1, r2, r3, normal):
     v = np.sqrt(v2)
     kappa_u = dnum / (v2 * v) - 3 * num * np.sum(r1 * r2, axis=-1) / (v2 * v2 * v)
     return num / (v2 * v), kappa_u / v, v
+
+
+def _closest(spline, points, start):
+    """Parameters of the points' closest points on a BSpline, by Newton from start (the curves
+    stay within a tolerance of each other: the same parameter is close)."""
+    lo, hi = spline.t[spline.k], spline.t[-spline.k - 1]
+    u = np.array(start, dtype=float)
+    for _ in range(FOOT_ITERATIONS):
+        offset = spline(u) - points
+        first, second = spline(u, nu=1), spline(u, nu=2)
+        step = np.sum(offset * first, axis=1) / (np.sum(first * first, axis=1)
+                                                   + np.sum(offset * second, axis=1))
+        u = np.clip(u - step, lo, hi)
+        if np.max(np.abs(step)) <= 1e-15 * (hi - lo):
+            break
+    return u
 
 
 def _frame(source, normal):
@@ -539,19 +564,8 @@ class _Problem:
         return points - self.spline(self.feet(points, self.near_u))
 
     def feet(self, points, start):
-        """Parameters of the points' closest points on the source, by Newton from start (the
-        curves stay within a tolerance of each other: the same parameter is close)."""
-        lo, hi = self.knots[0], self.knots[-1]
-        u = np.array(start, dtype=float)
-        for _ in range(FOOT_ITERATIONS):
-            offset = self.spline(u) - points
-            first, second = self.first(u), self.second(u)
-            step = np.sum(offset * first, axis=1) / (np.sum(first * first, axis=1)
-                                                       + np.sum(offset * second, axis=1))
-            u = np.clip(u - step, lo, hi)
-            if np.max(np.abs(step)) <= 1e-15 * (hi - lo):
-                break
-        return u
+        """Parameters of the points' closest points on the source (`_closest`)."""
+        return _closest(self.spline, points, start)
 
     def offsets_jacobian(self):
         """d offsets / dx: (m, 3, nx)."""
@@ -689,14 +703,20 @@ class _Problem:
         return float(np.max(np.linalg.norm(self.offsets(x), axis=1))) * self.size
 
     def distance(self, poles, u):
-        """The largest distance of the curve with these (world) poles, sampled at u, from the
-        source (model units); inf where the feet run backwards (then some of the source is not
-        near the curve: with the ends kept, feet in order make the distance hold both ways)."""
-        points = (BSpline(self.knots, poles, self.degree)(u) - self.origin) / self.size
-        feet = self.feet(points, u)
-        if np.any(np.diff(feet) < 0):
-            return math.inf
-        return float(np.max(np.linalg.norm(points - self.spline(feet), axis=1))) * self.size
+        """The distance between the curve with these (world) poles and the source (model
+        units), both ways: the larger of the largest distance of its points at u from the
+        source and of the source's points at u from it (each to its closest point, by Newton
+        from the same parameter, which can only overstate it); inf where the feet run
+        backwards."""
+        faired = BSpline(self.knots, (poles - self.origin) / self.size, self.degree)
+        worst = 0.0
+        for there, here in ((self.spline, faired), (faired, self.spline)):
+            points = here(u)
+            feet = _closest(there, points, u)
+            if np.any(np.diff(feet) < 0):
+                return math.inf
+            worst = max(worst, float(np.max(np.linalg.norm(points - there(feet), axis=1))))
+        return worst * self.size
 
     def poles_of(self, x):
         shift = self.unit * x.reshape(len(self.free), -1) @ self.directions
