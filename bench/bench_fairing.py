@@ -12,7 +12,8 @@ Audit: fa.fair at 1e-3 of each edge's length on up to M non-rational B-spline an
 of the real files in FOLDER (../shared/corpus_real by default, read in place): how many are
 faired, the documented errors of the others, any other exception (target: none), the extrema
 before and after (target: never more), the largest distance from the source by OCC's
-distToShape over the tolerance (target: <= 1), the time per edge.  Reports and always exits 0:
+distToShape over the tolerance (target: <= 1; tolerances above 1e-6 mm only: below, OCC's
+distance is its own rounding), the time per edge.  Reports and always exits 0:
 speed is measured here, never asserted.
 """
 import argparse
@@ -34,6 +35,9 @@ from table import median_ms, record  # noqa: E402
 TESTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests")
 sys.path[:0] = [TESTS, os.path.join(TESTS, "freecad")]      # the tests' curve and distance
 from test_fairing_api import occ_distance, wiggly_curve  # noqa: E402
+
+
+OCC_PRECISION = 1e-6     # mm: OCC's distToShape is not to be read below this
 
 
 def speed(repeats):
@@ -75,7 +79,8 @@ def audit(folder, limit):
         finally:
             times.append(time.perf_counter() - start)
         outcomes["faired"] += 1
-        ratios.append(occ_distance(edge, result.curve.toShape(), 50) / tolerance)
+        if tolerance > OCC_PRECISION:        # (below it OCC's distance is its own rounding)
+            ratios.append(occ_distance(edge, result.curve.toShape(), 50) / tolerance)
         before_total += result.extrema_before
         after_total += result.extrema_after
         changed += result.extrema_after < result.extrema_before

@@ -3,10 +3,11 @@
 
 The edge's curve is read as a non-rational B-spline in its own parameters, exactly: a B-spline
 as it is (trimmed to the edge by OCC's segment, a periodic one opened at its seam), a Bezier
-curve converted, a degree below 3 raised to 3 (the curvature's slope must be continuous within
+curve converted, degree 2 raised to 3 (the curvature's slope must be continuous within
 a span).  The faired curve keeps that parameterisation, degree and knots.  Rational curves
 (conics, weighted B-splines) are refused: a non-rational curve could not keep their ends'
-curvature exactly.  The fairing itself is core/fairing.py."""
+curvature exactly; so are lines and polylines (degree 1: corners, no curvature).  The
+fairing itself is core/fairing.py."""
 import numpy as np
 import Part
 
@@ -99,6 +100,9 @@ def source_bspline(where, edge):
     unclamped = min(ends[0], ends[-1]) <= curve.Degree     # (an opened periodic curve too)
     if unclamped or first > curve.FirstParameter or last < curve.LastParameter:
         curve.segment(first, last)       # clamped at the edge's ends
+    if curve.Degree == 1:
+        raise ValueError(f"{where}: a polyline (degree 1) has no curvature to fair, only "
+                         "corners")
     if curve.Degree < 3:
         curve.increaseDegree(3)
     return curve

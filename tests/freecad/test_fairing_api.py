@@ -137,6 +137,7 @@ def test_a_closed_periodic_curve_stays_closed():
 @pytest.mark.parametrize("source, kwargs, error, match", [
     (Part.LineSegment(V(0, 0, 0), V(1, 0, 0)).toShape(), {}, ValueError, "line"),
     (Part.Circle(V(0, 0, 0), V(0, 0, 1), 5).toShape(), {}, ValueError, "rational"),
+    ("polyline", {}, ValueError, "polyline"),
     ("wiggly", {"tolerance": -1}, ValueError, "tolerance"),
     ("wiggly", {"tolerance": "0.1"}, TypeError, "tolerance"),
     ("wiggly", {"extrema": True}, TypeError, "extrema"),
@@ -146,6 +147,11 @@ def test_a_closed_periodic_curve_stays_closed():
     (Part.Shape(), {}, ValueError, "empty"),
 ])
 def test_bad_requests(source, kwargs, error, match):
+    if source == "polyline":
+        source = Part.BSplineCurve()
+        source.buildFromPolesMultsKnots([V(0, 0, 0), V(10, 5, 0), V(20, 0, 0)], [2, 1, 2],
+                                        [0, 0.5, 1], False, 1)
+        source = source.toShape()
     source = wiggly_curve().toShape() if source == "wiggly" else source
     with pytest.raises(error, match=match):
         fa.fair(source, **{"tolerance": TOLERANCE, **kwargs})
