@@ -305,32 +305,32 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="156"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="154"/>
         <source>&lt;b&gt;Faired.&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="157"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="155"/>
         <source>&lt;b&gt;Not faired:&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="159"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="157"/>
         <source>Curvature extrema: {} → {}; deviation {} (tolerance {})</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="164"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="162"/>
         <source>A tolerance of {} would allow it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="181"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="179"/>
         <source>Fair curve: nothing replaced: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="183"/>
+        <location filename="../freecad_aesthetic/gui/fairing_panel.py" line="181"/>
         <source>Fair curve: {} replaced by {} (ends kept {})</source>
         <translation type="unfinished"></translation>
     </message>
@@ -340,27 +340,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="149"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="147"/>
         <source>&lt;b&gt;Fitted.&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="150"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="148"/>
         <source>&lt;b&gt;No fit:&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="151"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="149"/>
         <source>Deviation: max {}, RMS {} over {} points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="168"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="166"/>
         <source>Fit LAC: nothing replaced: {}</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="171"/>
+        <location filename="../freecad_aesthetic/gui/fit_panel.py" line="169"/>
         <source>Fit LAC: {} replaced by {}: {}</source>
         <translation type="unfinished"></translation>
     </message>
@@ -371,20 +371,20 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="127"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="327"/>
+        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="126"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="326"/>
         <source>no segment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="128"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="328"/>
+        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="124"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="324"/>
         <source>&lt;b&gt;Feasible.&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="129"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="329"/>
+        <location filename="../freecad_aesthetic/gui/lac_panel.py" line="125"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="325"/>
         <source>&lt;b&gt;No segment:&lt;/b&gt; </source>
         <translation type="unfinished"></translation>
     </message>
@@ -415,7 +415,7 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/panel.py" line="82"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="394"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="411"/>
         <source>Close</source>
         <translation type="unfinished"></translation>
     </message>
@@ -461,7 +461,7 @@
     </message>
     <message>
         <location filename="../freecad_aesthetic/gui/tcubic_commands.py" line="155"/>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="366"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="383"/>
         <source>T-cubic maps</source>
         <translation type="unfinished"></translation>
     </message>
@@ -526,22 +526,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="381"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="398"/>
         <source>Left map: c =</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="384"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="401"/>
         <source>Right map: a =</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="387"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="404"/>
         <source>Curves (fig. 4)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="388"/>
+        <location filename="../freecad_aesthetic/gui/tcubic_panel.py" line="405"/>
         <source>The curves for a = {} at the left map&apos;s c, painted in the maps&apos; colours</source>
         <translation type="unfinished"></translation>
     </message>

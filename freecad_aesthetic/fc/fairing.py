@@ -108,16 +108,22 @@ def source_bspline(where, edge):
     return curve
 
 
-def fair(edge, tolerance, extrema=None, keep_ends="G2", alpha=None, progress=None):
-    """fa.fair (freecad_aesthetic.fair's docstring)."""
-    where = "fair"
+def request(where, tolerance, extrema, keep_ends, alpha):
+    """A fairing request's arguments checked (freecad_aesthetic.arguments' rules) for the API
+    function `where`: (tolerance, extrema, keep_ends, alpha)."""
     tolerance = arguments.real(where, "tolerance", tolerance, positive=True)
     if extrema is not None:
         extrema = arguments.whole(where, "extrema", extrema, 0)
     if keep_ends not in fairing.KEEP_ENDS:
         raise ValueError(f"{where}: keep_ends must be one of {fairing.KEEP_ENDS}, got "
                          f"{keep_ends!r}")
-    alpha = arguments.real(where, "alpha", alpha, optional=True)
+    return tolerance, extrema, keep_ends, arguments.real(where, "alpha", alpha, optional=True)
+
+
+def fair(edge, tolerance, extrema=None, keep_ends="G2", alpha=None, progress=None):
+    """fa.fair (freecad_aesthetic.fair's docstring)."""
+    where = "fair"
+    tolerance, extrema, keep_ends, alpha = request(where, tolerance, extrema, keep_ends, alpha)
     curve = source_bspline(where, edge)
     knots = np.repeat(curve.getKnots(), curve.getMultiplicities())
     poles = np.array([tuple(p) for p in curve.getPoles()], dtype=float)

@@ -16,7 +16,7 @@ from PySide import QtCore, QtGui
 from ..fc.units import user_length
 from ..objects.faired_curve import replace_with_faired
 from .commands import tell, translate
-from .tcubic_panel import LAMP, TCubicTaskPanel, _add_ends, _quietly
+from .tcubic_panel import TCubicTaskPanel, _add_ends, _quietly
 
 CURVATURE_SAMPLES_PER_SPAN = 16
 TOLERANCE_RANGE = (1e-4, 1e4)     # mm (the spin box shows 4 decimals)
@@ -151,10 +151,8 @@ class FairingTaskPanel(TCubicTaskPanel):
         self.extrema.setEnabled(not obj.AutoExtrema)
         self.alpha.setEnabled(obj.UseAlpha)
         self.replace.setEnabled(bool(obj.Feasible))
-        self.lamp.setStyleSheet(f"background-color: {LAMP[bool(obj.Feasible)]}; "
-                                "border-radius: 11px; border: 1px solid #333333;")
-        self.message.setText((translate("Aesthetic", "<b>Faired.</b> ") if obj.Feasible
-                              else translate("Aesthetic", "<b>Not faired:</b> ")) + obj.Status)
+        self._show_lamp(translate("Aesthetic", "<b>Faired.</b> "),
+                        translate("Aesthetic", "<b>Not faired:</b> "))
         if obj.Feasible:
             self.counts.setText(translate(
                 "Aesthetic", "Curvature extrema: {} → {}; deviation {} (tolerance {})").format(
@@ -172,9 +170,9 @@ class FairingTaskPanel(TCubicTaskPanel):
 
     def replace_source(self):
         """Commit the fairing, replace the source (its own undo step), close the panel."""
-        if self._timer.isActive():
-            self.preview()
-        self.document.commitTransaction()
+        self._commit_and_replace(self._replace)
+
+    def _replace(self):
         try:
             self.replacement = replace_with_faired(self.obj)
         except (ValueError, TypeError) as error:
@@ -182,4 +180,3 @@ class FairingTaskPanel(TCubicTaskPanel):
         else:
             tell(translate("Aesthetic", "Fair curve: {} replaced by {} (ends kept {})").format(
                 self.obj.Source[0].Label, self.replacement.Label, self.obj.KeepEnds))
-        self._close()

@@ -18,7 +18,7 @@ from ..fc.units import user_length
 from ..objects.lac_fit import replace_with_fit, source_data
 from .commands import tell, translate
 from .lac_panel import ALPHA_RANGE, SLIDER_STEPS, _alpha_to_slider, _slider_to_alpha
-from .tcubic_panel import LAMP, TCubicTaskPanel, _add_ends, _quietly, _slider_rows
+from .tcubic_panel import TCubicTaskPanel, _add_ends, _quietly, _slider_rows
 
 LCG_SAMPLES_PER_SPAN = 8
 PLOT_HEIGHT = 380          # two plots stacked
@@ -144,10 +144,8 @@ class FitTaskPanel(TCubicTaskPanel):
         for widget in (self.alpha_box, self.alpha_slider):
             widget.setEnabled(not obj.AutoAlpha)
         self.replace.setEnabled(bool(obj.Feasible))
-        self.lamp.setStyleSheet(f"background-color: {LAMP[bool(obj.Feasible)]}; "
-                                "border-radius: 11px; border: 1px solid #333333;")
-        self.message.setText((translate("Aesthetic", "<b>Fitted.</b> ") if obj.Feasible
-                              else translate("Aesthetic", "<b>No fit:</b> ")) + obj.Status)
+        self._show_lamp(translate("Aesthetic", "<b>Fitted.</b> "),
+                        translate("Aesthetic", "<b>No fit:</b> "))
         self.deviation.setText(translate("Aesthetic", "Deviation: max {}, RMS {} over {} "
                                          "points").format(user_length(obj.MaxDeviation.Value),
                                                           user_length(obj.RmsDeviation.Value),
@@ -159,9 +157,9 @@ class FitTaskPanel(TCubicTaskPanel):
 
     def replace_source(self):
         """Commit the fit, replace the source (its own undo step), close the panel."""
-        if self._timer.isActive():
-            self.preview()
-        self.document.commitTransaction()
+        self._commit_and_replace(self._replace)
+
+    def _replace(self):
         try:
             self.replacement = replace_with_fit(self.obj)
         except (ValueError, TypeError) as error:
@@ -171,4 +169,3 @@ class FitTaskPanel(TCubicTaskPanel):
             tell(translate("Aesthetic", "Fit LAC: {} replaced by {}: {}").format(
                 self.obj.Source[0].Label, replaced.object.Label, replaced.message),
                 warning=not replaced.g1_kept)
-        self._close()

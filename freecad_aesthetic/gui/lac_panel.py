@@ -15,7 +15,7 @@ from PySide import QtGui
 
 import freecad_aesthetic as fa
 from .commands import translate
-from .tcubic_panel import (LAMP, TCubicTaskPanel, _add_ends, _add_reverse_flags, _quietly,
+from .tcubic_panel import (TCubicTaskPanel, _add_ends, _add_reverse_flags, _quietly,
                            _slider_rows)
 
 ALPHA_RANGE = (-3.0, 3.0)
@@ -121,12 +121,9 @@ class LACTaskPanel(TCubicTaskPanel):
                               (self.reverse_start, obj.ReverseStart),
                               (self.reverse_end, obj.ReverseEnd)):
             _quietly(widget, value)
-        self.lamp.setStyleSheet(f"background-color: {LAMP[bool(obj.Feasible)]}; "
-                                "border-radius: 11px; border: 1px solid #333333;")
-        self.lamp.setToolTip(translate("Aesthetic", "feasible") if obj.Feasible
-                             else translate("Aesthetic", "no segment"))
-        self.message.setText((translate("Aesthetic", "<b>Feasible.</b> ") if obj.Feasible
-                              else translate("Aesthetic", "<b>No segment:</b> ")) + obj.Status)
+        self._show_lamp(translate("Aesthetic", "<b>Feasible.</b> "),
+                        translate("Aesthetic", "<b>No segment:</b> "),
+                        translate("Aesthetic", "feasible"), translate("Aesthetic", "no segment"))
         self.show_range(obj)
         if self.axes is not None:      # (None without matplotlib)
             self.draw(obj)

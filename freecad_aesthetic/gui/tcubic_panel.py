@@ -321,12 +321,9 @@ class TCubicTaskPanel:
                               (self.reverse_start, obj.ReverseStart),
                               (self.reverse_end, obj.ReverseEnd)):
             _quietly(widget, value)
-        self.lamp.setStyleSheet(f"background-color: {LAMP[bool(obj.Feasible)]}; "
-                                "border-radius: 11px; border: 1px solid #333333;")
-        self.lamp.setToolTip(translate("Aesthetic", "feasible") if obj.Feasible
-                             else translate("Aesthetic", "no segment"))
-        self.message.setText((translate("Aesthetic", "<b>Feasible.</b> ") if obj.Feasible
-                              else translate("Aesthetic", "<b>No segment:</b> ")) + obj.Status)
+        self._show_lamp(translate("Aesthetic", "<b>Feasible.</b> "),
+                        translate("Aesthetic", "<b>No segment:</b> "),
+                        translate("Aesthetic", "feasible"), translate("Aesthetic", "no segment"))
         if self.axes is None:
             return
         if obj.Stretch > 0:
@@ -336,16 +333,36 @@ class TCubicTaskPanel:
             self.axes.set_title("no region: the stretch a must be > 0", fontsize=9)
         self.canvas.draw_idle()
 
+    def _show_lamp(self, done, failed, done_tip="", failed_tip=""):
+        """The lamp green or red by obj.Feasible, and the message: done or failed, then
+        obj.Status (shared by the T-cubic, LAC, fit and fairing panels)."""
+        feasible = bool(self.obj.Feasible)
+        self.lamp.setStyleSheet(f"background-color: {LAMP[feasible]}; "
+                                "border-radius: 11px; border: 1px solid #333333;")
+        self.lamp.setToolTip(done_tip if feasible else failed_tip)
+        self.message.setText((done if feasible else failed) + self.obj.Status)
+
+    def _commit_and_replace(self, replace):
+        """Preview what is pending, commit the panel's transaction, then replace() (its own
+        undo step: it tells what it did) and close the panel."""
+        self._commit()
+        replace()
+        self._close()
+
     # -- Gui.Control's calls ----------------------------------------------------------------
     def getStandardButtons(self):
         return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel
 
     def accept(self):
+        self._commit()
+        self._close()
+        return True
+
+    def _commit(self):
+        """Preview what is pending, then commit the panel's transaction."""
         if self._timer.isActive():
             self.preview()
         self.document.commitTransaction()
-        self._close()
-        return True
 
     def reject(self):
         self._timer.stop()

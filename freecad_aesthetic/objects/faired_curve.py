@@ -22,8 +22,8 @@ import FreeCAD
 import Part
 
 from .. import arguments
-from ..core.fairing import KEEP_ENDS, FairingError
-from ..fc.fairing import fair
+from ..core.fairing import FairingError
+from ..fc.fairing import fair, request
 from ..fc.units import user_length
 from .base import FeatureProxy, transaction
 from .tcubic_segment import SOURCE_ERRORS, add_segment, linked_edge
@@ -144,12 +144,7 @@ def make_faired_curve(source, tolerance, extrema=None, keep_ends="G2", alpha=Non
     if not (isinstance(source, tuple) and len(source) == 2 and hasattr(source[0], "TypeId")
             and isinstance(source[1], str)):
         raise TypeError(f"{where}: source must be (object, 'EdgeN'), got {source!r}")
-    tolerance = arguments.real(where, "tolerance", tolerance, positive=True)
-    if extrema is not None:
-        extrema = arguments.whole(where, "extrema", extrema, 0)
-    if keep_ends not in KEEP_ENDS:
-        raise ValueError(f"{where}: keep_ends must be one of {KEEP_ENDS}, got {keep_ends!r}")
-    alpha = arguments.real(where, "alpha", alpha, optional=True)
+    tolerance, extrema, keep_ends, alpha = request(where, tolerance, extrema, keep_ends, alpha)
     name = arguments.name(where, name)
     document = document or source[0].Document
     with transaction(document, name):

@@ -54,7 +54,7 @@ def g2_error(obj, before, after):
 
 
 def run():
-    from freecad_aesthetic.gui import lac_panel, tcubic_panel
+    from freecad_aesthetic.gui import tcubic_panel
     window().resize(QtGui.QApplication.primaryScreen().availableGeometry().size())
     FreeCADGui.activateWorkbench("AestheticWorkbench")
     settle()
@@ -144,12 +144,12 @@ def run():
     settle(1.5)
     lamp = [w for w in form.findChildren(QtGui.QLabel) if "border-radius" in w.styleSheet()][0]
     check("no G2 blend: red lamp, the message says a G1 blend works, badge", not obj.Feasible
-          and lac_panel.LAMP[False] in lamp.styleSheet() and "G1 blend" in obj.Status
+          and tcubic_panel.LAMP[False] in lamp.styleSheet() and "G1 blend" in obj.Status
           and has_problem_badge(obj), obj.Status)
     continuity.setCurrentIndex(1)      # G1
     settle(1.5)
     check("G1: feasible, the LAC segment", obj.Continuity == "G1" and obj.Feasible
-          and lac_panel.LAMP[True] in lamp.styleSheet() and not auto.isEnabled(), obj.Status)
+          and tcubic_panel.LAMP[True] in lamp.styleSheet() and not auto.isEnabled(), obj.Status)
 
     task_button(QtGui.QDialogButtonBox.Ok).click()
     settle(0.5)

@@ -121,7 +121,7 @@ def run():
     fitted = np.polyfit(points.get_xdata(), points.get_ydata(), 1)[0]
     check("plot: LCG points along a line of slope alpha", abs(drawn - 1.5) < 1e-9
           and abs(fitted - 1.5) < 0.01 and "1.5" in axes.get_title(), (drawn, fitted))
-    check("lamp green when feasible", lac_panel.LAMP[True] in lamp.styleSheet())
+    check("lamp green when feasible", tcubic_panel.LAMP[True] in lamp.styleSheet())
     check("panel screenshot saved", screenshot([SCREENSHOT])
           and os.path.getsize(SCREENSHOT) > 50000)
 
@@ -129,7 +129,7 @@ def run():
     before = report_text()
     slider.setValue(lac_panel._alpha_to_slider(lo - 0.3))
     settle(0.8)
-    check("outside the range: red lamp, message, empty shape", lac_panel.LAMP[False]
+    check("outside the range: red lamp, message, empty shape", tcubic_panel.LAMP[False]
           in lamp.styleSheet() and not obj.Feasible and obj.Shape.isNull()
           and "works for this data" in obj.Status, obj.Status)
     news = report_text()[len(before):]
